@@ -1,7 +1,12 @@
 //! The dynamic-time-scaling DP on one six-axis operation (Puma 560, `examples/one-robot.cell`,
-//! operation `puma.carry`): the forward run only (model and coefficient tables built outside
-//! the timing). Targets: ≤ 10 ms at N_tau = 30, N_nu = 50, N_t = 186 (the paper's grid), ≤ 1 s
-//! at 120 / 96 / 744. Run: `cargo bench --bench dp`.
+//! operation `puma.carry`), model and coefficient tables built outside the timing.
+//!
+//! - `dp_forward/…`: one forward run (the paper's single run). Targets: ≤ 10 ms at
+//!   N_tau = 30, N_nu = 50, N_t = 186 (the paper's grid), ≤ 1 s at 120 / 96 / 744.
+//! - `dp_all_runs/…`: the whole-range run plus the three refinement runs near T0
+//!   (`DpGrid::refine` = 3, the default), as `cellc energy` computes an energy function.
+//!
+//! Run: `cargo bench --bench dp`.
 
 use std::hint::black_box;
 
@@ -17,30 +22,25 @@ fn scaling(grid: DpGrid) -> OperationScaling {
     OperationScaling::new(&cell, op, grid).expect("DP model")
 }
 
-fn bench(c: &mut Criterion) {
+fn grids(refine: usize) -> [(&'static str, DpGrid); 3] {
+    let g = |n_tau, n_nu, n_t| DpGrid {
+        n_tau,
+        n_nu,
+        n_t,
+        refine,
+        ..DpGrid::default()
+    };
+    [
+        ("paper_30x50x186", g(30, 50, 186)),
+        ("default_40x60x1600", g(40, 60, 1600)),
+        ("fine_120x96x744", g(120, 96, 744)),
+    ]
+}
+
+fn forward(c: &mut Criterion) {
     let mut g = c.benchmark_group("dp_forward");
     g.sample_size(10);
-    for (name, grid) in [
-        (
-            "paper_30x50x186",
-            DpGrid {
-                n_tau: 30,
-                n_nu: 50,
-                n_t: 186,
-                stretch: 5.0,
-            },
-        ),
-        ("default", DpGrid::default()),
-        (
-            "fine_120x96x744",
-            DpGrid {
-                n_tau: 120,
-                n_nu: 96,
-                n_t: 744,
-                stretch: 5.0,
-            },
-        ),
-    ] {
+    for (name, grid) in grids(0) {
         let s = scaling(grid);
         let mut data = DpData::new(&s.dp);
         g.bench_function(name, |b| {
@@ -50,5 +50,22 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+fn all_runs(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dp_all_runs");
+    g.sample_size(10);
+    for (name, grid) in grids(DpGrid::default().refine) {
+        let s = scaling(grid);
+        let mut data: Vec<DpData> = s.models().map(DpData::new).collect();
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                for (m, d) in s.models().zip(data.iter_mut()) {
+                    black_box(dp::forward(m, d, false));
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, forward, all_runs);
 criterion_main!(benches);

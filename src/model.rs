@@ -163,18 +163,44 @@ pub struct DpGrid {
     pub n_t: usize,
     /// Longest execution time, as a multiple of T0 (default 5).
     pub stretch: f64,
+    /// Finer runs near T0 (default 3): run `j` covers t_f up to `(1 + (stretch − 1)/8^j)·T0`
+    /// with `N_t` points, i.e. a lateness step `dt/8^j`; 0 is the single run of the paper.
+    pub refine: usize,
+    /// Grading `p` of the ν grid, `ν_j = 1 − (1 − j/(N_ν − 1))^p`: 1 is uniform (the whole-range
+    /// run), larger is denser towards ν = 1 (the refinement runs: `scaling::dp::NU_GRADING`).
+    pub nu_grading: f64,
+}
+
+impl DpGrid {
+    /// The grid of refinement run `j` (0: this grid), or `None` past [`DpGrid::refine`].
+    pub fn level(&self, j: usize) -> Option<DpGrid> {
+        if j == 0 {
+            return Some(*self);
+        }
+        if j > self.refine {
+            return None;
+        }
+        let ratio = 8f64.powi(i32::try_from(j).ok()?);
+        Some(DpGrid {
+            stretch: 1.0 + (self.stretch - 1.0) / ratio,
+            refine: 0,
+            nu_grading: crate::scaling::dp::NU_GRADING,
+            ..*self
+        })
+    }
 }
 
 impl Default for DpGrid {
     fn default() -> Self {
         // Measured (docs/performance.md, "Dynamic time scaling"; docs/scaling.md, "Accuracy just
-        // above T0"): within 0.5 % of a high-resolution run from 1.05·T0 on, up to 1.5 %
-        // pessimistic between 1.01 and 1.05·T0.
+        // above T0"): within 0.5 % of a high-resolution run over the whole range.
         DpGrid {
             n_tau: 40,
             n_nu: 60,
             n_t: 1600,
             stretch: 5.0,
+            refine: 3,
+            nu_grading: 1.0,
         }
     }
 }

@@ -69,6 +69,8 @@ fn grid(n_tau: usize, n_nu: usize, n_t: usize) -> DpGrid {
         n_nu,
         n_t,
         stretch: 5.0,
+        refine: 0,
+        nu_grading: 1.0,
     }
 }
 
@@ -292,8 +294,7 @@ fn robot_dp_never_loses_to_linear_scaling() {
 #[test]
 fn robot_time_optimal_energy_matches_an_independent_integration() {
     let s = carry(Regeneration::Bus);
-    let mut data = DpData::new(&s.dp);
-    let c = s.curves(&mut data);
+    let c = s.curves();
     // Independent: RNEA + motor model on q0 sampled every 0.5 ms, trapezoidal rule.
     let table = export::evaluate(
         &s.robot,
@@ -342,6 +343,35 @@ fn robot_traced_trajectories_keep_duration_and_energy() {
             let qd_end = t.table.motion.qd.last().expect("samples");
             assert!(qd_end.iter().all(|v| v.abs() < 1e-6), "{qd_end:?}");
         }
+    }
+}
+
+#[test]
+fn long_traces_pay_coulomb_friction_from_the_first_step() {
+    // puma.reach moves joints with Coulomb friction from rest. The DP's coefficients at the
+    // rest ends carry the friction of the direction of motion; with sign(0) = 0 there, the
+    // optimum at long durations crept over the first sub-step and its trajectory, recomputed
+    // through RNEA, cost 3.7 % more than the DP claimed at 4.75·T0.
+    let c = cell();
+    let op = c.find_op("puma.reach").expect("puma.reach");
+    let s = OperationScaling::new(&c, op, DpGrid::default()).expect("scaling model");
+    let t0 = s.dp.t0;
+    for f in [3.0, 4.0, 4.75] {
+        let tr = trace::trace(&s, f * t0, Strategy::Dynamic, 0.004).expect("trace");
+        assert!(
+            tr.rel_diff.abs() < 0.01,
+            "{f} T0: recomputed {} vs DP {} ({:+.3} %)",
+            tr.energy,
+            tr.dp_energy,
+            100.0 * tr.rel_diff
+        );
+        let lin = trace::trace(&s, f * t0, Strategy::Linear, 0.004).expect("linear");
+        assert!(
+            tr.energy <= lin.energy * 1.005,
+            "{f} T0: {} vs linear {}",
+            tr.energy,
+            lin.energy
+        );
     }
 }
 
@@ -395,7 +425,20 @@ fn cli_energy_json_and_plot() {
     let v: serde_json::Value = serde_json::from_str(&out).expect("json");
     let op = &v["operations"][0];
     assert_eq!(op["op"], "puma.carry");
-    assert_eq!(op["durations"].as_array().expect("array").len(), 101);
+    // The finest refinement run's 101 points, then each coarser run's points above the next
+    // finer run's range (8 times shorter): 101 + 3 · (100 − 12).
+    let durations: Vec<f64> = op["durations"]
+        .as_array()
+        .expect("array")
+        .iter()
+        .filter_map(|d| d.as_f64())
+        .collect();
+    assert_eq!(v["grid"]["refine"], 3);
+    assert_eq!(durations.len(), 101 + 3 * (100 - 12));
+    assert!(durations.windows(2).all(|w| w[0] < w[1]));
+    let t0 = op["t0"].as_f64().expect("t0");
+    assert!((durations[0] / t0 - 1.0).abs() < 1e-6);
+    assert!((durations[durations.len() - 1] / (5.0 * t0) - 1.0).abs() < 1e-6);
     let dynamic = op["dynamic"].as_array().expect("array");
     let linear = op["linear"].as_array().expect("array");
     for (d, l) in dynamic.iter().zip(linear) {
@@ -472,13 +515,17 @@ fn cli_trajectory_duration_and_study() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `c`'s dynamic energy function at `t` (linear in between).
+fn dynamic_at(c: &cellc::scaling::EnergyCurves, t: f64) -> f64 {
+    cellc::cli::energy::at(c, &c.dynamic, t)
+}
+
 #[test]
 fn default_grid_matches_a_high_resolution_run() {
-    // The default grid (40/60/1600) against 160/120/12793 (4× N_τ, 2× N_ν, dt/Δ = 0.05 instead
-    // of 0.1; every 8th t_f of the fine grid is a t_f of the default), puma.carry, bus
-    // regeneration: the energy functions (min(DP, linear)) agree within 0.5 % from 1.03·T0 on,
-    // and within 0.6 % over the whole range. The finest run at hand (160/120/25585) is lower
-    // still just above T0: see docs/scaling.md for the remaining gap there.
+    // The default grid (40/60/1600, three refinement runs near T0) against 160/120/3200 with
+    // the same refinement (4× N_τ, 2× N_ν, half the lateness step in every run), puma.carry,
+    // bus regeneration: within 0.5 % over the whole range. (docs/scaling.md has the comparison
+    // with still finer runs.)
     let coarse = carry(Regeneration::Bus);
     let mut c = cell();
     c.settings.regeneration = Regeneration::Bus;
@@ -486,45 +533,63 @@ fn default_grid_matches_a_high_resolution_run() {
     let fine_grid = DpGrid {
         n_tau: 160,
         n_nu: 120,
-        n_t: 8 * (DpGrid::default().n_t - 1) + 1,
-        stretch: DpGrid::default().stretch,
+        n_t: 2 * (DpGrid::default().n_t - 1) + 1,
+        ..DpGrid::default()
     };
     let fine = OperationScaling::new(&c, op, fine_grid).expect("fine model");
-    let ec = dp::energy_function(&coarse.dp, &mut DpData::new(&coarse.dp), false);
-    let ef = dp::energy_function(&fine.dp, &mut DpData::new(&fine.dp), false);
-    let (dc, df) = (coarse.dp.durations(), fine.dp.durations());
+    let (ec, ef) = (coarse.curves(), fine.curves());
     let t0 = coarse.dp.t0;
-    for (i, (&tf, &e)) in dc.iter().zip(&ec).enumerate() {
-        assert!((df[8 * i] / tf - 1.0).abs() < 1e-9, "grids must align");
-        let rel = e / ef[8 * i] - 1.0;
-        assert!(
-            rel.abs() < 0.006,
-            "t_f = {tf}: {e} vs {} ({rel:+.4})",
-            ef[8 * i]
-        );
-        if tf >= 1.03 * t0 {
-            assert!(
-                rel.abs() < 0.005,
-                "t_f = {tf}: {e} vs {} ({rel:+.4})",
-                ef[8 * i]
-            );
+    assert!((ec.durations[0] / t0 - 1.0).abs() < 1e-12);
+    let mut worst = (0.0f64, 0.0);
+    for (&tf, &e) in ec.durations.iter().zip(&ec.dynamic) {
+        let rel = e / dynamic_at(&ef, tf) - 1.0;
+        if rel.abs() > worst.0.abs() {
+            worst = (rel, tf / t0);
         }
     }
+    assert!(
+        worst.0.abs() < 0.005,
+        "largest difference {:+.3} % at {:.4} T0",
+        100.0 * worst.0,
+        worst.1
+    );
+    // The refinement runs matter: the single run alone is more than 1 % off just above T0.
+    let single = OperationScaling::new(
+        &c,
+        op,
+        DpGrid {
+            refine: 0,
+            ..DpGrid::default()
+        },
+    )
+    .expect("single run")
+    .curves();
+    let at = 1.01 * t0;
+    assert!(
+        dynamic_at(&single, at) > 1.01 * dynamic_at(&ef, at),
+        "{} vs {}",
+        dynamic_at(&single, at),
+        dynamic_at(&ef, at)
+    );
 }
 
 #[test]
 fn robot_traces_just_above_t0_realise_the_energy_function() {
-    // Where the reach edge matters (1.02–1.12·T0, default grid): the traced ν profile has the
-    // requested duration (its first step needs ν_0 ≤ 1, which fails if the DP claims lateness
-    // it cannot reach) and its own step costs, summed along the exact profile, realise the
-    // energy function within 0.5 %.
+    // Just above T0, where the refinement runs decide the energy function: the trace (from the
+    // run the function takes its value from) has the requested duration (its first step needs
+    // ν_0 ≤ 1, which fails if the DP claims lateness it cannot reach), and its own step costs,
+    // summed along the exact profile, realise the energy function within 0.5 %; the resampled
+    // trajectory's energy, recomputed through RNEA, within 1 %.
     let s = carry(Regeneration::Bus);
-    let mut data = DpData::new(&s.dp);
-    let e = dp::energy_function(&s.dp, &mut data, true);
-    let d = s.dp.durations();
-    for i in [8, 12, 20, 32, 48] {
-        let tf = d[i];
-        let p = dp::best_profile(&s.dp, &data, tf).expect("trace");
+    let c = s.curves();
+    let t0 = s.dp.t0;
+    for f in [1.002, 1.005, 1.01, 1.03, 1.08] {
+        let tf = f * t0;
+        let e = dynamic_at(&c, tf);
+        let run = s.model_at(tf);
+        let mut data = DpData::new(run);
+        dp::forward(run, &mut data, true);
+        let p = dp::best_profile(run, &data, tf).expect("trace");
         assert!(
             (p.duration / tf - 1.0).abs() < 1e-9,
             "{} vs {tf}",
@@ -532,12 +597,13 @@ fn robot_traces_just_above_t0_realise_the_energy_function() {
         );
         assert!(p.nu.iter().all(|&v| (0.0..=1.0).contains(&v)));
         assert!(
-            (p.path_energy / e[i] - 1.0).abs() < 0.005,
-            "t_f = {tf}: path {} vs E* {}",
-            p.path_energy,
-            e[i]
+            (p.path_energy / e - 1.0).abs() < 0.005,
+            "{f} T0: path {} vs E* {e}",
+            p.path_energy
         );
         // Strictly better than linear scaling there: the traced profile is the DP's own.
-        assert!(e[i] < s.dp.constant_nu_energy(s.dp.t0 / tf), "t_f = {tf}");
+        assert!(e < s.dp.constant_nu_energy(t0 / tf), "{f} T0");
+        let tr = trace::trace(&s, tf, Strategy::Dynamic, 0.004).expect("trace");
+        assert!(tr.rel_diff.abs() < 0.01, "{f} T0: {:+.4}", tr.rel_diff);
     }
 }

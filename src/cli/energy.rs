@@ -28,6 +28,9 @@ pub struct GridArgs {
     /// Longest duration as a multiple of T0.
     #[arg(long)]
     pub stretch: Option<f64>,
+    /// Finer DP runs near T0 (0: the single run of the paper)
+    #[arg(long)]
+    pub refine: Option<usize>,
 }
 
 impl GridArgs {
@@ -38,6 +41,8 @@ impl GridArgs {
             n_nu: self.n_nu.unwrap_or(base.n_nu),
             n_t: self.n_t.unwrap_or(base.n_t),
             stretch: self.stretch.unwrap_or(base.stretch),
+            refine: self.refine.unwrap_or(base.refine),
+            nu_grading: base.nu_grading,
         };
         scaling::dp::DpModel::check_grid(&g).map_err(|e| CliError::Usage(e.to_string()))?;
         Ok(g)
@@ -167,7 +172,7 @@ pub fn to_json(curves: &[(String, EnergyCurves)], grid: &DpGrid) -> String {
         })
         .collect();
     let doc = serde_json::json!({
-        "grid": {"n_tau": grid.n_tau, "n_nu": grid.n_nu, "n_t": grid.n_t, "stretch": grid.stretch},
+        "grid": {"n_tau": grid.n_tau, "n_nu": grid.n_nu, "n_t": grid.n_t, "stretch": grid.stretch, "refine": grid.refine},
         "operations": ops,
     });
     let mut s = serde_json::to_string_pretty(&doc).unwrap_or_default();
@@ -255,8 +260,7 @@ pub fn run(args: &Args) -> CmdResult {
             let op = super::find_op(&cell, name)?;
             let s = scaling::OperationScaling::new(&cell, op, grid)
                 .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
-            let mut data = scaling::dp::DpData::new(&s.dp);
-            vec![(cell.op(op).qualified_name(), s.curves(&mut data))]
+            vec![(cell.op(op).qualified_name(), s.curves())]
         }
         None => {
             let all = scaling::cell_energy_with(&cell, grid, true)
@@ -279,8 +283,8 @@ pub fn run(args: &Args) -> CmdResult {
         print!("{}", to_csv(&curves));
     } else {
         println!(
-            "DP grid: N_tau = {}, N_nu = {}, N_t = {}, stretch = {}",
-            grid.n_tau, grid.n_nu, grid.n_t, grid.stretch
+            "DP grid: N_tau = {}, N_nu = {}, N_t = {}, stretch = {}, refine = {}",
+            grid.n_tau, grid.n_nu, grid.n_t, grid.stretch, grid.refine
         );
         for (name, c) in &curves {
             print!("{}", table(name, c));
@@ -341,7 +345,7 @@ pub fn scaled_motion(
         scaling::trace::Strategy::Linear => "linear scaling",
     };
     println!(
-        "{kind} to {:.4} s ({:.2} x T0): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %)",
+        "{kind} to {:.4} s ({:.4} x T0): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %)",
         traced.duration,
         traced.duration / s.dp.t0,
         traced.dp_energy,

@@ -133,8 +133,7 @@ fn run_grid(
     let start = std::time::Instant::now();
     let s = OperationScaling::new(cell, op, grid)
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-    let mut data = scaling::dp::DpData::new(&s.dp);
-    let c = s.curves(&mut data);
+    let c = s.curves();
     Ok((c, start.elapsed().as_secs_f64()))
 }
 

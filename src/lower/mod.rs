@@ -612,6 +612,11 @@ fn lower_setting(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
                             s.dp.n_t = n;
                         }
                     }
+                    "refine" => {
+                        if let Some(n) = lw.sink.count(l, 0, 8) {
+                            s.dp.refine = n;
+                        }
+                    }
                     "stretch" => {
                         let v = lw.sink.scalar(l, Quantity::Dimensionless);
                         if let Some(v) = v {
@@ -629,7 +634,7 @@ fn lower_setting(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
                         lw,
                         &q.key,
                         "DP setting",
-                        &["n_tau", "n_nu", "n_t", "stretch"],
+                        &["n_tau", "n_nu", "n_t", "stretch", "refine"],
                     ),
                 }
             }

@@ -3,11 +3,13 @@
 //! In: [`PathSamples`] (path-projected coefficients on a uniform τ grid), a [`DpGrid`] and a
 //! [`Regeneration`] model. Out: the least energy `E*(t_f)` for every `t_f` on the grid
 //! `T0 + i·dt`, `i = 0..N_t`, `dt = (stretch − 1)·T0 / (N_t − 1)`, from one forward run
-//! ([`forward`]), and the optimal ν profile at any `t_f` in range ([`trace_nu`]).
+//! ([`forward`]), and the optimal ν profile at any `t_f` in range ([`trace_nu`]). One model is
+//! one run; the refinement runs near T0 ([`DpGrid::refine`]) are further models on the same
+//! samples, combined by [`super::OperationScaling`].
 //!
 //! Discretisation (see `docs/scaling.md`):
 //! - τ steps of uniform length Δ = T0/N_τ; ν = dτ/dt on the grid `ν_j = j/(N_ν − 1)` (0 and 1
-//!   included); u = d²τ/dt² constant within a step, so a step from ν_k to ν_k+1 lasts
+//!   included; the refinement runs grade it towards 1: [`NU_GRADING`]); u = d²τ/dt² constant within a step, so a step from ν_k to ν_k+1 lasts
 //!   `h = 2Δ/(ν_k + ν_k+1)` (eq. 13–15) and `u = (ν_k+1 − ν_k)/h`.
 //! - Time is stored as *lateness* `t − kΔ ≥ 0` after step k, on N_t points spaced dt. Lateness
 //!   only grows (ν ≤ 1 gives h ≥ Δ), so the grid's top is exact truncation, and the time-optimal
@@ -426,9 +428,32 @@ fn power_poly(rows: &[JointRow], drives: &[JointDrive]) -> [f64; 9] {
     c
 }
 
-/// The ν grid: `N_ν` points from 0 to 1.
-pub fn nu_grid(n: usize) -> Vec<f64> {
-    (0..n).map(|j| j as f64 / (n - 1) as f64).collect()
+/// Grading of the ν grid of the refinement runs near T0 ([`DpGrid::level`]):
+/// `ν_j = 1 − (1 − j/(N_ν − 1))^NU_GRADING`.
+///
+/// Denser towards ν = 1, where the durations just above T0 are decided (a path there runs at
+/// ν ≈ 1 and slows down briefly). The whole-range run stays uniform: towards ν = 0 the graded
+/// grid is coarser, which long durations feel (the pure inertia's closed form at 4.5·T0: 2.5 %
+/// instead of 2 % on 30 × 120). On `puma.carry` (docs/scaling.md, "Accuracy just above T0")
+/// the graded refinement runs are closer to converged runs than uniform ones at every t_f
+/// they cover.
+pub const NU_GRADING: f64 = 1.6;
+
+/// The ν grid: `N_ν` points from 0 to 1, increasing, `1 − (1 − j/(N_ν − 1))^grading`.
+pub fn nu_grid(n: usize, grading: f64) -> Vec<f64> {
+    let last = (n - 1) as f64;
+    (0..n)
+        .map(|j| {
+            let x = j as f64 / last;
+            if j + 1 == n {
+                1.0
+            } else if grading == 1.0 {
+                x
+            } else {
+                1.0 - (1.0 - x).powf(grading)
+            }
+        })
+        .collect()
 }
 
 /// Fractional rows per ν gap used by [`DpModel::new`].
@@ -479,6 +504,12 @@ impl DpModel {
                 "stretch must be greater than 1 (and at most 1000)",
             ));
         }
+        if grid.refine > 8 {
+            return Err(DpError::BadGrid("refine must be between 0 and 8"));
+        }
+        if !(grid.nu_grading >= 1.0 && grid.nu_grading <= 4.0) {
+            return Err(DpError::BadGrid("the nu grading must be between 1 and 4"));
+        }
         let work = grid.n_nu as f64 * grid.n_nu as f64 * grid.n_tau as f64 * grid.n_t as f64;
         if work > 1e12 {
             return Err(DpError::BadGrid("N_tau * N_nu^2 * N_t is too large"));
@@ -514,7 +545,7 @@ impl DpModel {
         let delta = t0 / grid.n_tau as f64;
         let dt = (grid.stretch - 1.0) * t0 / (grid.n_t - 1) as f64;
         let n_nu = grid.n_nu;
-        let nu = nu_grid(n_nu);
+        let nu = nu_grid(n_nu, grid.nu_grading);
         let fr = frac_rows;
         let n_rows = (n_nu - 1) * fr + 1;
         let vnu: Vec<f64> = (0..n_rows)

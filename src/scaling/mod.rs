@@ -112,8 +112,11 @@ pub struct OperationScaling {
     pub robot: RobotModel,
     /// The time-optimal reference q0(τ).
     pub reference: Reference,
-    /// The DP model (grid, coefficient tables).
+    /// The DP model of the whole range, T0 to stretch·T0 (the grid's run 0).
     pub dp: DpModel,
+    /// The refinement runs near T0 (runs 1..=refine of [`DpGrid::level`]): ever shorter ranges
+    /// with ever finer lateness steps, on the same path samples.
+    pub fine: Vec<DpModel>,
 }
 
 /// Motor constants of a robot in the DP's form.
@@ -147,12 +150,32 @@ pub fn path_samples(
         |tau, rows: &mut [JointRow]| -> Result<(), SampleError> {
             reference.eval(tau, &mut q, &mut dq, &mut ddq);
             dynamics::project(robot, &mut data, &q, &dq, &ddq, &mut pc);
+            let at_end = tau >= reference.t0;
             for (i, r) in rows.iter_mut().enumerate() {
+                // Coulomb friction acts as soon as the joint moves. At the path's rest ends
+                // (q' = 0) take the direction it moves in next to them (q'' at the start, −q''
+                // at the end), not sign(0) = 0: otherwise the coefficients interpolated over
+                // the first and last sub-step carry less friction than the moving robot has,
+                // and at long durations the optimum creeps there (puma.reach at 4.75·T0: 3.7 %
+                // below the energy recomputed from its own trajectory).
+                let coulomb = if dq[i] == 0.0 {
+                    let dir = if at_end { -ddq[i] } else { ddq[i] };
+                    let f = robot.joints.get(i).map_or(0.0, |j| j.coulomb);
+                    if dir > 0.0 {
+                        f
+                    } else if dir < 0.0 {
+                        -f
+                    } else {
+                        0.0
+                    }
+                } else {
+                    pc.coulomb[i]
+                };
                 *r = JointRow {
                     a: pc.a[i],
                     b: pc.b[i],
                     c: pc.c[i],
-                    d: pc.g[i] + pc.coulomb[i],
+                    d: pc.g[i] + coulomb,
                     dq: dq[i],
                     ddq: ddq[i],
                 };
@@ -190,11 +213,54 @@ impl OperationScaling {
         let sub = dp::DEFAULT_SUB;
         let samples = path_samples(&robot, &reference, DpModel::samples_needed(&grid, sub))?;
         let dp = DpModel::new(&samples, grid, regen, sub, dp::DEFAULT_FRAC_ROWS)?;
+        let fine = (1..=grid.refine)
+            .filter_map(|j| grid.level(j))
+            .map(|g| DpModel::new(&samples, g, regen, sub, dp::DEFAULT_FRAC_ROWS))
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(OperationScaling {
             robot,
             reference,
             dp,
+            fine,
         })
+    }
+
+    /// Every run: the whole range first, then the refinement runs.
+    pub fn models(&self) -> impl Iterator<Item = &DpModel> {
+        std::iter::once(&self.dp).chain(&self.fine)
+    }
+
+    /// The dynamic energy function of every run ([`dp::energy_function`]) merged: each run's
+    /// t_f points above the next finer run's range, the finest run's all, and at each point the
+    /// least value of the runs that cover it (interpolated linearly in t_f). Increasing
+    /// durations.
+    pub fn dynamic_curve(&self) -> (Vec<f64>, Vec<f64>) {
+        let runs: Vec<(Vec<f64>, Vec<f64>)> = self
+            .models()
+            .map(|m| {
+                let mut data = DpData::new(m);
+                (m.durations(), dp::energy_function(m, &mut data, false))
+            })
+            .collect();
+        merge_runs(&runs)
+    }
+
+    /// The run whose energy function is least at `duration` (the coarsest on ties), as used by
+    /// [`dynamic_curve`](Self::dynamic_curve); the whole-range run outside every refinement.
+    pub fn model_at(&self, duration: f64) -> &DpModel {
+        let mut best = (&self.dp, f64::INFINITY);
+        for m in self.models() {
+            let d = m.durations();
+            if d.last().is_none_or(|&top| duration > top * (1.0 + 1e-12)) {
+                continue;
+            }
+            let mut data = DpData::new(m);
+            let e = interp_at(&d, &dp::energy_function(m, &mut data, false), duration);
+            if e < best.1 {
+                best = (m, e);
+            }
+        }
+        best.0
     }
 
     /// Holding power at the reference's start and end poses, W.
@@ -210,15 +276,15 @@ impl OperationScaling {
         (start, end)
     }
 
-    /// Runs the DP once and the baselines on its t_f grid.
-    pub fn curves(&self, data: &mut DpData) -> EnergyCurves {
-        let dynamic = dp::energy_function(&self.dp, data, false);
-        self.curves_from(dynamic)
+    /// Runs the DP (every run, [`dynamic_curve`](Self::dynamic_curve)) and the baselines on
+    /// its t_f points.
+    pub fn curves(&self) -> EnergyCurves {
+        let (durations, dynamic) = self.dynamic_curve();
+        self.curves_from(durations, dynamic)
     }
 
-    /// The baselines around a DP result on the model's grid.
-    pub fn curves_from(&self, dynamic: Vec<f64>) -> EnergyCurves {
-        let durations = self.dp.durations();
+    /// The baselines around a DP result at `durations`.
+    pub fn curves_from(&self, durations: Vec<f64>, dynamic: Vec<f64>) -> EnergyCurves {
         let t0 = self.dp.t0;
         let (hold_start, hold_end) = self.holding_powers();
         let linear: Vec<f64> = durations
@@ -240,6 +306,57 @@ impl OperationScaling {
             hold_power_start: hold_start,
         }
     }
+}
+
+/// `values` at `t` on increasing `durations`, linear in between; `INFINITY` outside or next to
+/// an infeasible point.
+fn interp_at(durations: &[f64], values: &[f64], t: f64) -> f64 {
+    let (Some(&first), Some(&last)) = (durations.first(), durations.last()) else {
+        return f64::INFINITY;
+    };
+    let tol = 1e-12 * (1.0 + last.abs());
+    if t < first - tol || t > last + tol {
+        return f64::INFINITY;
+    }
+    let i = durations.partition_point(|&x| x <= t).saturating_sub(1);
+    let (Some(&ti), Some(&vi)) = (durations.get(i), values.get(i)) else {
+        return f64::INFINITY;
+    };
+    match (durations.get(i + 1), values.get(i + 1)) {
+        (Some(&tj), Some(&vj)) if t > ti => {
+            let w = (t - ti) / (tj - ti);
+            (1.0 - w) * vi + w * vj
+        }
+        _ => vi,
+    }
+}
+
+/// Merges runs `(durations, values)`, each covering a shorter range from the same T0 than the
+/// one before (see [`OperationScaling::dynamic_curve`]).
+fn merge_runs(runs: &[(Vec<f64>, Vec<f64>)]) -> (Vec<f64>, Vec<f64>) {
+    let mut ts = Vec::new();
+    for (j, (d, _)) in runs.iter().enumerate().rev() {
+        let below = runs
+            .get(j + 1)
+            .and_then(|(f, _)| f.last().copied())
+            .unwrap_or(f64::NEG_INFINITY);
+        let from = ts.last().copied().unwrap_or(below).max(below);
+        let from = if from.is_finite() {
+            from + 1e-12 * from.abs()
+        } else {
+            from
+        };
+        ts.extend(d.iter().copied().filter(|&t| t > from));
+    }
+    let vs = ts
+        .iter()
+        .map(|&t| {
+            runs.iter()
+                .map(|(d, v)| interp_at(d, v, t))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    (ts, vs)
 }
 
 /// Energy functions of every motion operation of `cell` (`None` for holds and given energy
@@ -271,8 +388,7 @@ pub fn cell_energy_with(
                 return Ok(None);
             }
             let s = OperationScaling::new(cell, OpId(i), grid)?;
-            let mut data = DpData::new(&s.dp);
-            let c = s.curves(&mut data);
+            let c = s.curves();
             if let Some(b) = &bar {
                 b.inc(1);
             }

@@ -91,9 +91,11 @@ pub fn trace(
     let n_tau = m.grid.n_tau;
     let (profile, dp_energy) = match strategy {
         Strategy::Dynamic => {
-            let mut data = DpData::new(m);
-            dp::forward(m, &mut data, true);
-            let p = dp::best_profile(m, &data, duration)?;
+            // The run the energy function takes its value from at this duration.
+            let run = s.model_at(duration);
+            let mut data = DpData::new(run);
+            dp::forward(run, &mut data, true);
+            let p = dp::best_profile(run, &data, duration)?;
             let e = p.dp_energy;
             (p, e)
         }
