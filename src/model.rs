@@ -573,21 +573,31 @@ impl EnergyFunction {
         let (lo, hi) = self.domain();
         let d = d.clamp(lo, hi);
         match self {
-            EnergyFunction::Table(pts) => {
-                for w in pts.windows(2) {
-                    let ((d0, e0), (d1, e1)) = (w[0], w[1]);
-                    if d <= d1 {
-                        let s = if d1 > d0 { (d - d0) / (d1 - d0) } else { 0.0 };
-                        return e0 + s * (e1 - e0);
-                    }
-                }
-                pts.last().map_or(0.0, |p| p.1)
-            }
+            EnergyFunction::Table(pts) => table_eval(pts, d),
             EnergyFunction::Polynomial { terms, .. } => {
                 terms.iter().map(|&(k, c)| c * d.powi(k)).sum()
             }
         }
     }
+}
+
+/// Value at `d` of the piecewise-linear function through `pts` (durations increasing), constant
+/// beyond its ends; 0 for no points. O(log n): DP energy functions have thousands of points.
+pub fn table_eval(pts: &[(f64, f64)], d: f64) -> f64 {
+    let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
+        return 0.0;
+    };
+    if d <= first.0 {
+        return first.1;
+    }
+    if d >= last.0 {
+        return last.1;
+    }
+    // The first point at or beyond d; d > first, so k >= 1.
+    let k = pts.partition_point(|p| p.0 < d).clamp(1, pts.len() - 1);
+    let ((d0, e0), (d1, e1)) = (pts[k - 1], pts[k]);
+    let s = if d1 > d0 { (d - d0) / (d1 - d0) } else { 0.0 };
+    e0 + s * (e1 - e0)
 }
 
 /// A robot's operations executed in order, starting and ending at its home pose.

@@ -42,7 +42,7 @@ impl OpEnergy {
         match self {
             OpEnergy::Fixed { energy, .. } => *energy,
             OpEnergy::Given(f) => f.eval(d),
-            OpEnergy::Grid(pts) => EnergyFunction::Table(pts.clone()).eval(d),
+            OpEnergy::Grid(pts) => crate::model::table_eval(pts, d),
         }
     }
 }

@@ -39,7 +39,7 @@ pub struct Pwl {
 impl Pwl {
     /// Value of the PWL at `d` (clamped to the domain).
     pub fn eval(&self, d: f64) -> f64 {
-        EnergyFunction::Table(self.points.clone()).eval(d)
+        crate::model::table_eval(&self.points, d)
     }
 
     /// The chords as lines `(intercept a, slope b)`: `E = a + b d`.
@@ -128,7 +128,7 @@ pub fn approximate(s: &[(f64, f64)], tol: PwlTolerance) -> Pwl {
     if s.len() > 2 && !is_convex(s) {
         let hull = lower_hull(s);
         let close = s.iter().all(|&(x, y)| {
-            let h = EnergyFunction::Table(hull.clone()).eval(x);
+            let h = crate::model::table_eval(&hull, x);
             (y - h).abs() <= allowed(half(tol), y)
         });
         if close {
@@ -225,6 +225,40 @@ mod tests {
             assert!(p.eval(x) >= y - 1e-9);
         }
         assert!(p.points.len() < 40, "{} points", p.points.len());
+    }
+
+    #[test]
+    fn table_eval_matches_a_linear_scan() {
+        // The binary search against the obvious scan over every segment, on uneven points
+        // (with a repeated duration) and at points on, between and beyond the breakpoints.
+        let pts = vec![
+            (1.0, 5.0),
+            (1.5, 3.0),
+            (1.5, 2.5),
+            (2.25, 4.0),
+            (4.0, 1.0),
+            (9.0, 2.0),
+        ];
+        let scan = |d: f64| {
+            let d = d.clamp(1.0, 9.0);
+            for w in pts.windows(2) {
+                let ((d0, e0), (d1, e1)): ((f64, f64), (f64, f64)) = (w[0], w[1]);
+                if d <= d1 {
+                    let s = if d1 > d0 { (d - d0) / (d1 - d0) } else { 0.0 };
+                    return e0 + s * (e1 - e0);
+                }
+            }
+            2.0
+        };
+        for k in 0..=200 {
+            let d = 0.5 + 9.0 * k as f64 / 200.0;
+            let (a, b) = (crate::model::table_eval(&pts, d), scan(d));
+            assert!((a - b).abs() < 1e-12, "d = {d}: {a} vs {b}");
+        }
+        for &(d, _) in &pts {
+            assert!((crate::model::table_eval(&pts, d) - scan(d)).abs() < 1e-12);
+        }
+        assert_eq!(crate::model::table_eval(&[], 1.0), 0.0);
     }
 
     #[test]
