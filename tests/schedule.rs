@@ -674,3 +674,101 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
         Err(e) => panic!("{e:?}"),
     }
 }
+
+const TEN: schedule::generate::Shape = schedule::generate::Shape {
+    robots: 10,
+    tasks: 3,
+    ops: 5,
+    zones: 8,
+};
+
+#[test]
+fn generated_line_cell_has_the_stated_topology() {
+    use schedule::generate;
+    for seed in 1..=3 {
+        let cell = generate::line(TEN, seed);
+        let layout = generate::line_zone_robots(10, 8, seed);
+        assert_eq!(layout.len(), 8);
+        // Each zone: 2 or 3 consecutive robots, and only they have operations in it.
+        for (z, rs) in layout.iter().enumerate() {
+            assert!(rs.len() == 2 || rs.len() == 3, "zone {z}: {rs:?}");
+            assert!(rs.windows(2).all(|w| w[1] == w[0] + 1), "zone {z}: {rs:?}");
+            for op in &cell.operations {
+                if op.zones.contains(&ZoneId(z)) {
+                    assert!(
+                        rs.contains(&op.robot.0),
+                        "zone {z}: {}",
+                        op.qualified_name()
+                    );
+                }
+            }
+        }
+        // The robot graph (an edge where two robots have operations in one zone).
+        let mut edge = [[false; 10]; 10];
+        for z in 0..8 {
+            let users: Vec<usize> = (0..10)
+                .filter(|&r| {
+                    cell.operations
+                        .iter()
+                        .any(|o| o.robot.0 == r && o.zones.contains(&ZoneId(z)))
+                })
+                .collect();
+            for &a in &users {
+                for &b in &users {
+                    if a != b {
+                        edge[a][b] = true;
+                        assert!(
+                            a.abs_diff(b) <= 2,
+                            "zone {z} joins R{} and R{}",
+                            a + 1,
+                            b + 1
+                        );
+                    }
+                }
+            }
+        }
+        let degree = edge.iter().flatten().filter(|&&e| e).count() as f64 / 10.0;
+        assert!(
+            (1.4..=2.6).contains(&degree),
+            "seed {seed}: degree {degree}"
+        );
+        // About half the operations in a zone, as in `generate::cell`.
+        let in_zone = cell
+            .operations
+            .iter()
+            .filter(|o| !o.zones.is_empty())
+            .count();
+        assert!(
+            (50..=100).contains(&in_zone),
+            "seed {seed}: {in_zone} of 150"
+        );
+        assert_eq!(cell.operations.len(), 150);
+        assert_eq!(cell.tasks.len(), 30);
+    }
+}
+
+#[test]
+fn line_and_dense_cells_share_energy_functions_tasks_and_precedences() {
+    use schedule::generate;
+    let (line, dense) = (generate::line(TEN, 2), generate::cell(TEN, 2));
+    assert_eq!(line.operations.len(), dense.operations.len());
+    for (a, b) in line.operations.iter().zip(&dense.operations) {
+        assert_eq!(a.kind, b.kind);
+        assert_eq!(a.task, b.task);
+        // Same draw "in a zone?"; a line robot touches at least one zone.
+        assert_eq!(a.zones.is_empty(), b.zones.is_empty());
+    }
+    assert_eq!(line.precedences, dense.precedences);
+    // Dense: every zone is shared by most robots.
+    for z in 0..8 {
+        let users = (0..10)
+            .filter(|&r| {
+                dense
+                    .operations
+                    .iter()
+                    .any(|o| o.robot.0 == r && o.zones.contains(&ZoneId(z)))
+            })
+            .count();
+        assert!(users >= 4, "dense zone {z}: {users} robots");
+    }
+}
