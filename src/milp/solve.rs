@@ -1,7 +1,7 @@
 //! The HiGHS back end: a [`Problem`] in, a [`MilpSolution`] out.
 //!
 //! Options map to HiGHS options `time_limit`, `mip_rel_gap`, `threads` and `random_seed`
-//! (`presolve` is off, and `mip_heuristic_run_rins` below 200 integer columns; `CELLC_HIGHS_OPTS="name=value;…"` sets further options for tuning); the
+//! (`presolve` is off, and `mip_heuristic_run_rins` below 200 free integer columns; `CELLC_HIGHS_OPTS="name=value;…"` sets further options for tuning); the
 //! best bound is HiGHS's info value `mip_dual_bound` (read with `double_info_value`, which the
 //! `highs` crate exposes), the gap its `mip_gap`. HiGHS with a fixed seed and thread count is
 //! deterministic, so the same problem gives the same solution.
@@ -10,7 +10,8 @@ use highs::{HighsModelStatus, RowProblem, Sense as HSense};
 
 use super::{Problem, Sense, VarKind};
 
-/// MILPs with fewer integer columns than this solve without HiGHS's RINS heuristic.
+/// MILPs with fewer free (not fixed) integer columns than this solve without HiGHS's RINS
+/// heuristic.
 const RINS_MIN_INTEGER: usize = 200;
 
 /// Limits for one solve.
@@ -88,6 +89,8 @@ pub struct MilpSolution {
     pub values: Vec<f64>,
     /// Wall-clock time of the solve, s.
     pub seconds: f64,
+    /// Branch-and-bound nodes HiGHS processed (0 for an LP or without a solution).
+    pub nodes: u64,
 }
 
 impl Problem {
@@ -99,6 +102,19 @@ impl Problem {
     /// Solves the problem with HiGHS, starting from a (partial) solution: HiGHS fixes the given
     /// integer columns, completes the rest and, if feasible, takes it as its first incumbent.
     pub fn solve_from(&self, opts: &SolveOptions, start: &[(super::ColId, f64)]) -> MilpSolution {
+        self.solve_limited(opts, start, None)
+    }
+
+    /// [`Problem::solve_from`] stopping after `max_nodes` branch-and-bound nodes (HiGHS's
+    /// `mip_max_nodes`; `None`: no limit). A node limit, unlike a time limit, keeps the result
+    /// independent of the machine's load. Stopped by it, the status is
+    /// [`SolveStatus::TimeLimit`] (a solution) or [`SolveStatus::TimeLimitNoSolution`].
+    pub fn solve_limited(
+        &self,
+        opts: &SolveOptions,
+        start: &[(super::ColId, f64)],
+        max_nodes: Option<u64>,
+    ) -> MilpSolution {
         let t = std::time::Instant::now();
         let mut pb = RowProblem::default();
         let mut cost = vec![0.0; self.columns.len()];
@@ -140,6 +156,7 @@ impl Problem {
             gap: f64::INFINITY,
             values: Vec::new(),
             seconds: t.elapsed().as_secs_f64(),
+            nodes: 0,
         };
         let Ok(mut model) = pb.try_optimise(HSense::Minimise) else {
             return fail(SolveStatus::Error);
@@ -153,6 +170,9 @@ impl Problem {
             let _ = model.try_set_option("time_limit", tl);
         }
         let _ = model.try_set_option("mip_rel_gap", opts.gap);
+        if let Some(nodes) = max_nodes {
+            let _ = model.try_set_option("mip_max_nodes", i32::try_from(nodes).unwrap_or(i32::MAX));
+        }
         if let Some(th) = opts.threads {
             let _ = model.try_set_option("threads", i32::try_from(th.max(1)).unwrap_or(1));
         }
@@ -160,9 +180,15 @@ impl Problem {
         // HiGHS's presolve off: on the schedule MILPs it costs more than it saves (case study
         // 2.35 s -> 1.01 s CPU). RINS off on small MILPs, where its sub-MIP costs as much as
         // the whole search (case study 1.01 s -> 0.57 s); on large ones (the 10-robot cell,
-        // 310 binaries) its incumbents are worth it. Figures in docs/performance.md.
+        // 310 binaries) its incumbents are worth it. Fixed binaries (the sub-MILPs of
+        // `schedule::lns`) do not count. Figures in docs/performance.md.
         let _ = model.try_set_option("presolve", "off");
-        if self.num_integer() < RINS_MIN_INTEGER {
+        let free_integer = self
+            .columns
+            .iter()
+            .filter(|c| c.kind != VarKind::Continuous && c.lower < c.upper)
+            .count();
+        if free_integer < RINS_MIN_INTEGER {
             let _ = model.try_set_option("mip_heuristic_run_rins", false);
         }
         // CELLC_HIGHS_OPTS="name=value;..." sets further HiGHS options (for tuning; none by
@@ -206,7 +232,7 @@ impl Problem {
                 }
             }
         }
-        let Ok(solved) = model.try_solve() else {
+        let Ok(mut solved) = model.try_solve() else {
             return fail(SolveStatus::Error);
         };
         let has_primal = solved
@@ -235,6 +261,15 @@ impl Problem {
         if !status.has_solution() {
             return fail(status);
         }
+        let mut nodes: i64 = 0;
+        // SAFETY: the pointer is HiGHS's own; `nodes` is a valid int64 out-parameter.
+        unsafe {
+            highs_sys::Highs_getInt64InfoValue(
+                solved.as_mut_ptr(),
+                c"mip_node_count".as_ptr(),
+                &mut nodes,
+            );
+        }
         let mut values = solved.get_solution().columns().to_vec();
         values.truncate(self.columns.len());
         let objective = self.objective_at(&values);
@@ -255,6 +290,7 @@ impl Problem {
             gap: if gap.is_finite() { gap.max(0.0) } else { gap },
             values,
             seconds: t.elapsed().as_secs_f64(),
+            nodes: u64::try_from(nodes).unwrap_or(0),
         }
     }
 }
