@@ -772,3 +772,195 @@ fn line_and_dense_cells_share_energy_functions_tasks_and_precedences() {
         assert!(users >= 4, "dense zone {z}: {users} robots");
     }
 }
+
+#[test]
+fn lns_never_worsens_its_start_and_stays_feasible() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 4,
+            tasks: 2,
+            ops: 4,
+            zones: 3,
+        },
+        1,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 1e-6,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.1 * mc.seconds;
+    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    assert!(!c.disjunctions.is_empty());
+    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
+    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default()).expect("lns");
+    assert!(
+        l.objective <= l.initial + 1e-9,
+        "{} > {}",
+        l.objective,
+        l.initial
+    );
+    assert!(l.solves >= 2);
+    // Feasible for the MILP and for the independent checker.
+    let (viol, row) = c.problem.max_violation(&l.values);
+    assert!(viol < 1e-6, "{row}: {viol}");
+    let start: Vec<f64> = c.start.iter().map(|k| l.values[k.0]).collect();
+    let dur: Vec<f64> = c.dur.iter().map(|k| l.values[k.0]).collect();
+    let rep = schedule::check(&cell, &inp, bound, &start, &dur, l.values[c.cycle.0], 1e-6);
+    assert!(rep.ok(), "{:?}", rep.violations);
+    // Never below the proven optimum of the whole MILP.
+    let opt = c.problem.solve(&o);
+    assert_eq!(opt.status, SolveStatus::Optimal);
+    assert!(
+        l.objective >= opt.objective * (1.0 - 1e-5),
+        "{} < {}",
+        l.objective,
+        opt.objective
+    );
+    // The pipeline's result from the LNS start is no worse than the LNS's.
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert!(s.check.ok(), "{:?}", s.check.violations);
+    assert!(s.objective <= l.initial + 1e-6);
+}
+
+#[test]
+fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 8,
+            tasks: 3,
+            ops: 5,
+            zones: 6,
+        },
+        1,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 5e-2,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.1 * mc.seconds;
+    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    let n = c.disjunctions.len();
+    assert!(
+        n >= schedule::solve::LNS_MIN_DISJUNCTIONS,
+        "{n} order binaries"
+    );
+    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
+    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let none = schedule::lns::LnsLimits {
+        passes: 0,
+        ..Default::default()
+    };
+    let first = schedule::lns::improve(&cell, &c, &warm, &o, &none).expect("start completes");
+    assert_eq!(first.solves, 1);
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert!(s.check.ok(), "{:?}", s.check.violations);
+    assert!(
+        s.objective <= first.objective + 1e-6,
+        "{} > {}",
+        s.objective,
+        first.objective
+    );
+    assert!(s.best_bound <= s.objective + 1e-6);
+    // Deterministic: the same cell gives the same schedule.
+    let again = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert_eq!(s.objective.to_bits(), again.objective.to_bits());
+}
+
+#[test]
+fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
+    use schedule::generate;
+    let o = SolveOptions {
+        gap: 1e-7,
+        ..opts()
+    };
+    for (shape, seed) in [
+        (
+            generate::Shape {
+                robots: 4,
+                tasks: 2,
+                ops: 3,
+                zones: 3,
+            },
+            1,
+        ),
+        (
+            generate::Shape {
+                robots: 3,
+                tasks: 2,
+                ops: 3,
+                zones: 2,
+            },
+            2,
+        ),
+    ] {
+        for cell in [generate::line(shape, seed), generate::cell(shape, seed)] {
+            let inp = inputs(&cell);
+            let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+            let bound = 1.1 * mc.seconds;
+            let goal = schedule::Goal::Energy { bound };
+            let mut c = schedule::compile(&cell, &inp, goal).expect("compile");
+            let opt = c.problem.solve(&o);
+            assert_eq!(opt.status, SolveStatus::Optimal);
+            let rows = c.problem.rows.len();
+            let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+            assert!(k >= 1, "{}: no pair shares a zone", cell.name);
+            assert_eq!(c.problem.rows.len(), rows + k);
+            // The optimum satisfies every pair row, and the optimum is unchanged.
+            let (viol, row) = c.problem.max_violation(&opt.values);
+            assert!(
+                viol < 1e-6 * (1.0 + opt.objective),
+                "{}: {row} by {viol}",
+                cell.name
+            );
+            let again = c.problem.solve(&o);
+            assert!(
+                (again.objective - opt.objective).abs() < 1e-6 * opt.objective,
+                "{}: {} vs {}",
+                cell.name,
+                again.objective,
+                opt.objective
+            );
+        }
+    }
+}
+
+#[test]
+fn pair_bound_of_a_two_robot_cell_is_its_optimum() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 2,
+            tasks: 2,
+            ops: 3,
+            zones: 1,
+        },
+        4,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 1e-9,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.2 * mc.seconds;
+    let mut c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    let opt = c.problem.solve(&o);
+    let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+    assert_eq!(k, 1);
+    // The row holds with equality at the optimum: its right-hand side is the optimum less
+    // the constant part of the objective.
+    let row = c.problem.rows.last().expect("pair row");
+    let lhs: f64 = row.terms.iter().map(|&(k, a)| a * opt.values[k.0]).sum();
+    assert!(
+        (lhs - row.rhs).abs() < 1e-6 * (1.0 + opt.objective),
+        "{lhs} vs {}",
+        row.rhs
+    );
+}

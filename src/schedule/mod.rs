@@ -11,12 +11,14 @@
 //! [`compile`] (the MILP, in our [`crate::milp`] IR) → [`solve`] (HiGHS: minimum cycle time, then
 //! least energy at the bound) → [`check`].
 
+pub mod bound;
 pub mod check;
 pub mod compile;
 pub mod generate;
 pub mod graph;
 pub mod heuristic;
 pub mod input;
+pub mod lns;
 pub mod pwl;
 pub mod solve;
 

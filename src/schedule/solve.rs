@@ -139,7 +139,7 @@ pub fn min_cycle_model(
 }
 
 /// A partial MILP start from a schedule: starts, durations, cycle and every order binary.
-fn start_vector(c: &Compiled, start: &[f64], dur: &[f64], cycle: f64) -> Vec<(ColId, f64)> {
+pub fn start_vector(c: &Compiled, start: &[f64], dur: &[f64], cycle: f64) -> Vec<(ColId, f64)> {
     let mut v = Vec::new();
     for (i, (&s, &d)) in start.iter().zip(dur).enumerate() {
         if let (Some(&cs), Some(&cd)) = (c.start.get(i), c.dur.get(i)) {
@@ -196,7 +196,7 @@ pub fn solve_at(
             });
         }
     }
-    let c = compile(cell, inputs, Goal::Energy { bound }).map_err(|e| match e {
+    let mut c = compile(cell, inputs, Goal::Energy { bound }).map_err(|e| match e {
         ScheduleError::ChainTooLong { .. } | ScheduleError::PairUnorderable { .. } => {
             ScheduleError::BelowMinimum {
                 bound,
@@ -213,7 +213,32 @@ pub fn solve_at(
     } else {
         Vec::new()
     };
-    let sol = c.problem.solve_from(opts, &warm);
+    let t = std::time::Instant::now();
+    if c.disjunctions.len() >= LNS_MIN_DISJUNCTIONS && std::env::var_os("CELLC_NO_PAIRS").is_none()
+    {
+        let sub = SolveOptions { gap: 1e-4, ..*opts };
+        let k = super::bound::add_pair_bounds(cell, inputs, &mut c, bound, &sub, PAIR_NODES);
+        if std::env::var_os("CELLC_HIGHS_LOG").is_some() {
+            eprintln!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64());
+        }
+    }
+    let lns = lns_start(cell, &c, &warm, opts);
+    let sol = match &lns {
+        Some(l) => {
+            let full: Vec<(ColId, f64)> = l
+                .values
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (ColId(k), v))
+                .collect();
+            let rest = SolveOptions {
+                time_limit: opts.time_limit.map(|s| (s - l.seconds).max(0.0)),
+                ..*opts
+            };
+            c.problem.solve_from(&rest, &full)
+        }
+        None => c.problem.solve_from(opts, &warm),
+    };
     let sol = match sol.status {
         SolveStatus::Infeasible => {
             return Err(ScheduleError::BelowMinimum {
@@ -268,8 +293,62 @@ pub fn solve_at(
         ops,
         check: report,
         compiled: c,
-        seconds: sol.seconds,
+        seconds: t.elapsed().as_secs_f64(),
     })
+}
+
+/// Branch-and-bound nodes per two-robot sub-cell of the pair bounds ([`super::bound`]).
+pub const PAIR_NODES: u64 = 500;
+
+/// Energy MILPs with at least this many order binaries start from a large-neighbourhood search
+/// ([`super::lns`]); smaller ones (the case study: 18) solve faster without.
+pub const LNS_MIN_DISJUNCTIONS: usize = 60;
+
+/// The LNS before the energy solve, for large MILPs. `CELLC_LNS="passes,nodes,total_nodes"`
+/// overrides the limits for tuning (`CELLC_LNS=0`: off).
+fn lns_start(
+    cell: &Cell,
+    c: &Compiled,
+    warm: &[(ColId, f64)],
+    opts: &SolveOptions,
+) -> Option<super::lns::Lns> {
+    let mut limits = super::lns::LnsLimits::default();
+    if let Some(tl) = opts.time_limit {
+        limits.seconds = limits.seconds.min(0.6 * tl);
+    }
+    if let Ok(v) = std::env::var("CELLC_LNS") {
+        let mut it = v.split(',').map(|x| x.trim().parse::<u64>().ok());
+        if let Some(Some(p)) = it.next() {
+            limits.passes = usize::try_from(p).unwrap_or(0);
+        }
+        if let Some(Some(k)) = it.next() {
+            limits.nodes = k;
+        }
+        if let Some(Some(k)) = it.next() {
+            limits.total_nodes = k;
+        }
+    }
+    if c.disjunctions.len() < LNS_MIN_DISJUNCTIONS || warm.is_empty() || limits.passes == 0 {
+        return None;
+    }
+    // The LP relaxation's bound: the search stops once within the gap of it.
+    let mut relaxed = c.problem.clone();
+    for col in &mut relaxed.columns {
+        col.kind = crate::milp::VarKind::Continuous;
+    }
+    let lp = relaxed.solve(opts);
+    if lp.status == SolveStatus::Optimal {
+        limits.lower_bound = lp.objective;
+        limits.gap = opts.gap;
+    }
+    let l = super::lns::improve(cell, c, warm, opts, &limits)?;
+    if std::env::var_os("CELLC_HIGHS_LOG").is_some() {
+        eprintln!(
+            "lns: {} -> {} J, {} sub-MILPs, {} improving, {} nodes, {:.2} s",
+            l.initial, l.objective, l.solves, l.improvements, l.nodes, l.seconds
+        );
+    }
+    Some(l)
 }
 
 /// What keeps the cycle time above `bound`: the longest precedence chain, a robot's load, a
