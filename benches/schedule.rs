@@ -5,9 +5,14 @@
 //!   time + least energy at 110 % of it, gap 1e-4 (proven optimal), checker. Target <= 1 s.
 //! - `paper_like`: a generated cell of the same shape with given convex energy functions
 //!   (`schedule::generate::paper_like(1)`), the same pipeline.
-//! - `ten_robots`: 10 robots x 3 tasks x 5 operations = 150 operations, 8 zones, generated
-//!   (`schedule::generate::cell`, seed 2), to a 1 % gap at 110 % of the minimum, time limit 60 s
-//!   per solve. Target <= 60 s.
+//! - `ten_robots_line`: 10 robots x 3 tasks x 5 operations = 150 operations, 8 zones, generated
+//!   with the robots in a line, each zone shared by 2 or 3 neighbours (`schedule::generate::line`,
+//!   seed 2; the public benchmark generator's topology), to a 1 % gap at 110 % of the minimum,
+//!   time limit 60 s per solve. Target <= 60 s.
+//! - `ten_robots_dense`: the same sizes with every zone open to every robot
+//!   (`schedule::generate::cell`, seed 2; each zone shared by ~7 robots): a stress test that
+//!   ends at its 60 s time limit above the 1 % gap (figures in docs/performance.md, measured
+//!   once per configuration rather than with criterion's 10 samples of ~65 s each).
 //!
 //! `cpu/…` repeats the 40-operation cells measuring the thread's CPU time (HiGHS runs on the
 //! calling thread with one solver thread), meaningful on the shared machine.
@@ -57,20 +62,23 @@ fn four_robots<M: criterion::measurement::Measurement>(c: &mut Criterion<M>, gro
     g.finish();
 }
 
+const TEN: generate::Shape = generate::Shape {
+    robots: 10,
+    tasks: 3,
+    ops: 5,
+    zones: 8,
+};
+
 fn ten_robots(c: &mut Criterion) {
-    let cell = generate::cell(
-        generate::Shape {
-            robots: 10,
-            tasks: 3,
-            ops: 5,
-            zones: 8,
-        },
-        2,
-    );
+    let line = generate::line(TEN, 2);
+    let dense = generate::cell(TEN, 2);
     let mut g = c.benchmark_group("schedule");
     g.sample_size(10);
-    g.bench_function("ten_robots_150_ops_8_zones_gap_1pct", |b| {
-        b.iter(|| run(&cell, &[], 1e-2, 60.0))
+    g.bench_function("ten_robots_line_150_ops_8_zones_gap_1pct", |b| {
+        b.iter(|| run(&line, &[], 1e-2, 60.0))
+    });
+    g.bench_function("ten_robots_dense_150_ops_8_zones_gap_1pct", |b| {
+        b.iter(|| run(&dense, &[], 1e-2, 60.0))
     });
     g.finish();
 }
