@@ -216,13 +216,26 @@ pub fn solve_at(
     let t = std::time::Instant::now();
     if c.disjunctions.len() >= LNS_MIN_DISJUNCTIONS && std::env::var_os("CELLC_NO_PAIRS").is_none()
     {
-        let sub = SolveOptions { gap: 1e-4, ..*opts };
+        // A guard per sub-cell: 5 % of the time limit (a sub-cell's bound at its limit is
+        // still valid; only a binding guard makes the result depend on timing).
+        let sub = SolveOptions {
+            gap: 1e-4,
+            time_limit: opts.time_limit.map(|s| 0.05 * s),
+            ..*opts
+        };
         let k = super::bound::add_pair_bounds(cell, inputs, &mut c, bound, &sub, PAIR_NODES);
         if std::env::var_os("CELLC_HIGHS_LOG").is_some() {
             eprintln!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64());
         }
     }
     let lns = lns_start(cell, &c, &warm, opts);
+    // The final solve gets what the pair bounds and the LNS left of the time limit.
+    let rest = SolveOptions {
+        time_limit: opts
+            .time_limit
+            .map(|s| (s - t.elapsed().as_secs_f64()).max(0.0)),
+        ..*opts
+    };
     let sol = match &lns {
         Some(l) => {
             let full: Vec<(ColId, f64)> = l
@@ -231,13 +244,9 @@ pub fn solve_at(
                 .enumerate()
                 .map(|(k, &v)| (ColId(k), v))
                 .collect();
-            let rest = SolveOptions {
-                time_limit: opts.time_limit.map(|s| (s - l.seconds).max(0.0)),
-                ..*opts
-            };
             c.problem.solve_from(&rest, &full)
         }
-        None => c.problem.solve_from(opts, &warm),
+        None => c.problem.solve_from(&rest, &warm),
     };
     let sol = match sol.status {
         SolveStatus::Infeasible => {
