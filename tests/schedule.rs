@@ -674,3 +674,293 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
         Err(e) => panic!("{e:?}"),
     }
 }
+
+const TEN: schedule::generate::Shape = schedule::generate::Shape {
+    robots: 10,
+    tasks: 3,
+    ops: 5,
+    zones: 8,
+};
+
+#[test]
+fn generated_line_cell_has_the_stated_topology() {
+    use schedule::generate;
+    for seed in 1..=3 {
+        let cell = generate::line(TEN, seed);
+        let layout = generate::line_zone_robots(10, 8, seed);
+        assert_eq!(layout.len(), 8);
+        // Each zone: 2 or 3 consecutive robots, and only they have operations in it.
+        for (z, rs) in layout.iter().enumerate() {
+            assert!(rs.len() == 2 || rs.len() == 3, "zone {z}: {rs:?}");
+            assert!(rs.windows(2).all(|w| w[1] == w[0] + 1), "zone {z}: {rs:?}");
+            for op in &cell.operations {
+                if op.zones.contains(&ZoneId(z)) {
+                    assert!(
+                        rs.contains(&op.robot.0),
+                        "zone {z}: {}",
+                        op.qualified_name()
+                    );
+                }
+            }
+        }
+        // The robot graph (an edge where two robots have operations in one zone).
+        let mut edge = [[false; 10]; 10];
+        for z in 0..8 {
+            let users: Vec<usize> = (0..10)
+                .filter(|&r| {
+                    cell.operations
+                        .iter()
+                        .any(|o| o.robot.0 == r && o.zones.contains(&ZoneId(z)))
+                })
+                .collect();
+            for &a in &users {
+                for &b in &users {
+                    if a != b {
+                        edge[a][b] = true;
+                        assert!(
+                            a.abs_diff(b) <= 2,
+                            "zone {z} joins R{} and R{}",
+                            a + 1,
+                            b + 1
+                        );
+                    }
+                }
+            }
+        }
+        let degree = edge.iter().flatten().filter(|&&e| e).count() as f64 / 10.0;
+        assert!(
+            (1.4..=2.6).contains(&degree),
+            "seed {seed}: degree {degree}"
+        );
+        // About half the operations in a zone, as in `generate::cell`.
+        let in_zone = cell
+            .operations
+            .iter()
+            .filter(|o| !o.zones.is_empty())
+            .count();
+        assert!(
+            (50..=100).contains(&in_zone),
+            "seed {seed}: {in_zone} of 150"
+        );
+        assert_eq!(cell.operations.len(), 150);
+        assert_eq!(cell.tasks.len(), 30);
+    }
+}
+
+#[test]
+fn line_and_dense_cells_share_energy_functions_tasks_and_precedences() {
+    use schedule::generate;
+    let (line, dense) = (generate::line(TEN, 2), generate::cell(TEN, 2));
+    assert_eq!(line.operations.len(), dense.operations.len());
+    for (a, b) in line.operations.iter().zip(&dense.operations) {
+        assert_eq!(a.kind, b.kind);
+        assert_eq!(a.task, b.task);
+        // Same draw "in a zone?"; a line robot touches at least one zone.
+        assert_eq!(a.zones.is_empty(), b.zones.is_empty());
+    }
+    assert_eq!(line.precedences, dense.precedences);
+    // Dense: every zone is shared by most robots.
+    for z in 0..8 {
+        let users = (0..10)
+            .filter(|&r| {
+                dense
+                    .operations
+                    .iter()
+                    .any(|o| o.robot.0 == r && o.zones.contains(&ZoneId(z)))
+            })
+            .count();
+        assert!(users >= 4, "dense zone {z}: {users} robots");
+    }
+}
+
+#[test]
+fn lns_never_worsens_its_start_and_stays_feasible() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 4,
+            tasks: 2,
+            ops: 4,
+            zones: 3,
+        },
+        1,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 1e-6,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.1 * mc.seconds;
+    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    assert!(!c.disjunctions.is_empty());
+    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
+    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default()).expect("lns");
+    assert!(
+        l.objective <= l.initial + 1e-9,
+        "{} > {}",
+        l.objective,
+        l.initial
+    );
+    assert!(l.solves >= 2);
+    // Feasible for the MILP and for the independent checker.
+    let (viol, row) = c.problem.max_violation(&l.values);
+    assert!(viol < 1e-6, "{row}: {viol}");
+    let start: Vec<f64> = c.start.iter().map(|k| l.values[k.0]).collect();
+    let dur: Vec<f64> = c.dur.iter().map(|k| l.values[k.0]).collect();
+    let rep = schedule::check(&cell, &inp, bound, &start, &dur, l.values[c.cycle.0], 1e-6);
+    assert!(rep.ok(), "{:?}", rep.violations);
+    // Never below the proven optimum of the whole MILP.
+    let opt = c.problem.solve(&o);
+    assert_eq!(opt.status, SolveStatus::Optimal);
+    assert!(
+        l.objective >= opt.objective * (1.0 - 1e-5),
+        "{} < {}",
+        l.objective,
+        opt.objective
+    );
+    // The pipeline's result from the LNS start is no worse than the LNS's.
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert!(s.check.ok(), "{:?}", s.check.violations);
+    assert!(s.objective <= l.initial + 1e-6);
+}
+
+#[test]
+fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 8,
+            tasks: 3,
+            ops: 5,
+            zones: 6,
+        },
+        1,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 5e-2,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.1 * mc.seconds;
+    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    let n = c.disjunctions.len();
+    assert!(
+        n >= schedule::solve::LNS_MIN_DISJUNCTIONS,
+        "{n} order binaries"
+    );
+    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
+    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let none = schedule::lns::LnsLimits {
+        passes: 0,
+        ..Default::default()
+    };
+    let first = schedule::lns::improve(&cell, &c, &warm, &o, &none).expect("start completes");
+    assert_eq!(first.solves, 1);
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert!(s.check.ok(), "{:?}", s.check.violations);
+    assert!(
+        s.objective <= first.objective + 1e-6,
+        "{} > {}",
+        s.objective,
+        first.objective
+    );
+    assert!(s.best_bound <= s.objective + 1e-6);
+    // Deterministic: the same cell gives the same schedule.
+    let again = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    assert_eq!(s.objective.to_bits(), again.objective.to_bits());
+}
+
+#[test]
+fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
+    use schedule::generate;
+    let o = SolveOptions {
+        gap: 1e-7,
+        ..opts()
+    };
+    for (shape, seed) in [
+        (
+            generate::Shape {
+                robots: 4,
+                tasks: 2,
+                ops: 3,
+                zones: 3,
+            },
+            1,
+        ),
+        (
+            generate::Shape {
+                robots: 3,
+                tasks: 2,
+                ops: 3,
+                zones: 2,
+            },
+            2,
+        ),
+    ] {
+        for cell in [generate::line(shape, seed), generate::cell(shape, seed)] {
+            let inp = inputs(&cell);
+            let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+            let bound = 1.1 * mc.seconds;
+            let goal = schedule::Goal::Energy { bound };
+            let mut c = schedule::compile(&cell, &inp, goal).expect("compile");
+            let opt = c.problem.solve(&o);
+            assert_eq!(opt.status, SolveStatus::Optimal);
+            let rows = c.problem.rows.len();
+            let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+            assert!(k >= 1, "{}: no pair shares a zone", cell.name);
+            assert_eq!(c.problem.rows.len(), rows + k);
+            // The optimum satisfies every pair row, and the optimum is unchanged.
+            let (viol, row) = c.problem.max_violation(&opt.values);
+            assert!(
+                viol < 1e-6 * (1.0 + opt.objective),
+                "{}: {row} by {viol}",
+                cell.name
+            );
+            let again = c.problem.solve(&o);
+            assert!(
+                (again.objective - opt.objective).abs() < 1e-6 * opt.objective,
+                "{}: {} vs {}",
+                cell.name,
+                again.objective,
+                opt.objective
+            );
+        }
+    }
+}
+
+#[test]
+fn pair_bound_of_a_two_robot_cell_is_its_optimum() {
+    use schedule::generate;
+    let cell = generate::line(
+        generate::Shape {
+            robots: 2,
+            tasks: 2,
+            ops: 3,
+            zones: 1,
+        },
+        4,
+    );
+    let inp = inputs(&cell);
+    let o = SolveOptions {
+        gap: 1e-9,
+        ..opts()
+    };
+    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let bound = 1.2 * mc.seconds;
+    let mut c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
+    let opt = c.problem.solve(&o);
+    let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+    assert_eq!(k, 1);
+    // The row holds with equality at the optimum: its right-hand side is the optimum less
+    // the constant part of the objective.
+    let row = c.problem.rows.last().expect("pair row");
+    let lhs: f64 = row.terms.iter().map(|&(k, a)| a * opt.values[k.0]).sum();
+    assert!(
+        (lhs - row.rhs).abs() < 1e-6 * (1.0 + opt.objective),
+        "{lhs} vs {}",
+        row.rhs
+    );
+}
