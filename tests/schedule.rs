@@ -880,6 +880,7 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
         gap: 1e-7,
         ..opts()
     };
+    let mut zone_rows_seen = 0;
     for (shape, seed) in [
         (
             generate::Shape {
@@ -899,6 +900,16 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
             },
             2,
         ),
+        // One zone for five robots: the dense cell gets a zone bound as well.
+        (
+            generate::Shape {
+                robots: 5,
+                tasks: 2,
+                ops: 2,
+                zones: 1,
+            },
+            3,
+        ),
     ] {
         for cell in [generate::line(shape, seed), generate::cell(shape, seed)] {
             let inp = inputs(&cell);
@@ -912,6 +923,27 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
             let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
             assert!(k >= 1, "{}: no pair shares a zone", cell.name);
             assert_eq!(c.problem.rows.len(), rows + k);
+            let zone_users = (0..cell.robots.len())
+                .filter(|&r| {
+                    cell.operations
+                        .iter()
+                        .any(|op| op.robot.0 == r && !op.zones.is_empty())
+                })
+                .count();
+            let zone_rows = c.problem.rows[rows..]
+                .iter()
+                .filter(|r| r.name.starts_with("zone_bound["))
+                .count();
+            zone_rows_seen += zone_rows;
+            if shape.zones == 1 {
+                // Every zone operation is in the one zone: a bound iff four robots use it.
+                assert_eq!(
+                    zone_rows > 0,
+                    zone_users >= schedule::bound::ZONE_MIN_ROBOTS,
+                    "{}: {zone_rows} zone rows, {zone_users} robots in the zone",
+                    cell.name
+                );
+            }
             // The optimum satisfies every pair row, and the optimum is unchanged.
             let (viol, row) = c.problem.max_violation(&opt.values);
             assert!(
@@ -929,6 +961,7 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
             );
         }
     }
+    assert!(zone_rows_seen > 0, "no zone bound was exercised");
 }
 
 #[test]

@@ -13,11 +13,15 @@
 //! B's terms in every schedule of the whole cell. The sub-cell's duration upper bounds are the
 //! whole cell's, so both use the same piecewise-linear energy functions and the bound is exact
 //! for the MILP, not only for the true functions.
+//!
+//! Zone bounds, `zone_bound[Z]`, are the same for the robots of one zone used by four robots or
+//! more, with only that zone's bookings kept (dropping the other zones' exclusions relaxes the
+//! cell further): what many robots lose to each other in one zone, which pairs miss.
 
 use std::collections::HashMap;
 
 use crate::milp::{Origin, Sense, SolveOptions};
-use crate::model::{Cell, Node, OpId, RobotId, TaskId};
+use crate::model::{Cell, Node, OpId, RobotId, TaskId, ZoneId};
 use crate::span::Span;
 
 use super::compile::{Compiled, DisjunctionKind, Goal, compile};
@@ -30,6 +34,18 @@ pub fn sub_cell(
     cell: &Cell,
     inputs: &Inputs,
     keep: &[RobotId],
+    dur_max: &[f64],
+) -> Option<(Cell, Inputs)> {
+    sub_cell_in(cell, inputs, keep, None, dur_max)
+}
+
+/// [`sub_cell`], keeping only the bookings of zone `zone` when given (the other zones' exclusions
+/// dropped: a further relaxation).
+pub fn sub_cell_in(
+    cell: &Cell,
+    inputs: &Inputs,
+    keep: &[RobotId],
+    zone: Option<ZoneId>,
     dur_max: &[f64],
 ) -> Option<(Cell, Inputs)> {
     let mut robot_map = vec![None; cell.robots.len()];
@@ -61,6 +77,9 @@ pub fn sub_cell(
         let mut o = op.clone();
         o.robot = r;
         o.task = t;
+        if let Some(z) = zone {
+            o.zones.retain(|&x| x == z);
+        }
         operations.push(o);
         let mut inp = inputs.ops.get(i)?.clone();
         if let Some(&m) = dur_max.get(i) {
@@ -114,8 +133,10 @@ pub fn sub_cell(
     Some((sub, inputs))
 }
 
-/// Adds a `pair[A|B]` row to `c` for every two robots that share a zone (see the module docs);
-/// returns how many. Each sub-cell is solved with `opts` and at most `nodes` nodes.
+/// Adds a `pair[A|B]` row to `c` for every two robots that share a zone (see the module docs),
+/// and a `zone_bound[Z]` row for every zone of [`ZONE_MIN_ROBOTS`] robots or more (the sub-cell
+/// of its robots with only its own bookings); returns how many. Each sub-cell is solved with
+/// `opts` and at most `nodes` nodes.
 pub fn add_pair_bounds(
     cell: &Cell,
     inputs: &Inputs,
@@ -152,49 +173,108 @@ pub fn add_pair_bounds(
             if !share[a * nr + b] {
                 continue;
             }
-            let Some((sub, sub_in)) = sub_cell(cell, inputs, &[RobotId(a), RobotId(b)], &dur_max)
-            else {
-                continue;
-            };
-            let Ok(sc) = compile(&sub, &sub_in, Goal::Energy { bound }) else {
-                continue;
-            };
-            let sol = sc.problem.solve_limited(opts, &[], Some(nodes));
-            let lb = if sol.status == crate::milp::SolveStatus::Optimal {
-                sol.bound.min(sol.objective)
-            } else {
-                sol.bound
-            };
-            if !lb.is_finite() {
-                continue;
-            }
-            // Σ terms >= LB - offset - (the cycle's coefficient × the fixed cycle).
-            let mut rhs = lb - sc.problem.offset;
-            let mut terms = Vec::new();
-            let mut ok = true;
-            for &(col, coef) in &sc.problem.objective {
-                if col == sc.cycle {
-                    rhs -= coef * bound;
-                    continue;
-                }
-                match by_name.get(&sc.problem.columns[col.0].name) {
-                    Some(&k) => terms.push((crate::milp::ColId(k), coef)),
-                    None => ok = false,
-                }
-            }
-            if !ok || terms.is_empty() {
-                continue;
-            }
             let label = format!("{}|{}", cell.robots[a].name, cell.robots[b].name);
-            c.problem.add_row(
-                format!("pair[{label}]"),
-                terms,
-                Sense::Ge,
-                rhs,
-                Origin::new("robot", label, Span::default()),
-            );
+            let group = [RobotId(a), RobotId(b)];
+            let g = Group {
+                robots: &group,
+                zone: None,
+                name: format!("pair[{label}]"),
+                label,
+            };
+            if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
+                added += 1;
+            }
+        }
+    }
+    // Zones of four robots or more: with only that zone's bookings, its robots' sub-cell sees
+    // what they lose to each other there, which pairs miss (dense 10-robot cell: 60-s gap
+    // 5.7 % -> 5.0 %). Zones of two or three neighbours (the line cell) are left to the pairs.
+    for (z, zone) in cell.zones.iter().enumerate() {
+        let robots: Vec<RobotId> = (0..nr)
+            .filter(|&r| {
+                cell.operations
+                    .iter()
+                    .any(|o| o.robot.0 == r && o.zones.contains(&ZoneId(z)))
+            })
+            .map(RobotId)
+            .collect();
+        if robots.len() < ZONE_MIN_ROBOTS {
+            continue;
+        }
+        let g = Group {
+            robots: &robots,
+            zone: Some(ZoneId(z)),
+            name: format!("zone_bound[{}]", zone.name),
+            label: zone.name.clone(),
+        };
+        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
             added += 1;
         }
     }
     added
+}
+
+/// Zones used by at least this many robots get a zone bound (see [`add_pair_bounds`]).
+pub const ZONE_MIN_ROBOTS: usize = 4;
+
+/// A group of robots whose sub-cell bounds their objective terms.
+struct Group<'a> {
+    robots: &'a [RobotId],
+    zone: Option<ZoneId>,
+    name: String,
+    label: String,
+}
+
+/// Solves the sub-cell of `g` and adds its row to `c`; false when it gives none.
+#[allow(clippy::too_many_arguments)]
+fn group_row(
+    cell: &Cell,
+    inputs: &Inputs,
+    c: &mut Compiled,
+    bound: f64,
+    opts: &SolveOptions,
+    nodes: u64,
+    g: &Group,
+    dur_max: &[f64],
+    by_name: &HashMap<String, usize>,
+) -> bool {
+    let Some((sub, sub_in)) = sub_cell_in(cell, inputs, g.robots, g.zone, dur_max) else {
+        return false;
+    };
+    let Ok(sc) = compile(&sub, &sub_in, Goal::Energy { bound }) else {
+        return false;
+    };
+    let sol = sc.problem.solve_limited(opts, &[], Some(nodes));
+    let lb = if sol.status == crate::milp::SolveStatus::Optimal {
+        sol.bound.min(sol.objective)
+    } else {
+        sol.bound
+    };
+    if !lb.is_finite() {
+        return false;
+    }
+    // Σ terms >= LB - offset - (the cycle's coefficient × the fixed cycle).
+    let mut rhs = lb - sc.problem.offset;
+    let mut terms = Vec::new();
+    for &(col, coef) in &sc.problem.objective {
+        if col == sc.cycle {
+            rhs -= coef * bound;
+            continue;
+        }
+        match by_name.get(&sc.problem.columns[col.0].name) {
+            Some(&k) => terms.push((crate::milp::ColId(k), coef)),
+            None => return false,
+        }
+    }
+    if terms.is_empty() {
+        return false;
+    }
+    c.problem.add_row(
+        g.name.clone(),
+        terms,
+        Sense::Ge,
+        rhs,
+        Origin::new("robot", g.label.clone(), Span::default()),
+    );
+    true
 }
