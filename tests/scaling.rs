@@ -586,9 +586,7 @@ fn robot_traces_just_above_t0_realise_the_energy_function() {
     for f in [1.002, 1.005, 1.01, 1.03, 1.08] {
         let tf = f * t0;
         let e = dynamic_at(&c, tf);
-        let run = s.model_at(tf);
-        let mut data = DpData::new(run);
-        dp::forward(run, &mut data, true);
+        let (run, data) = s.run_at(tf);
         let p = dp::best_profile(run, &data, tf).expect("trace");
         assert!(
             (p.duration / tf - 1.0).abs() < 1e-9,

@@ -75,22 +75,7 @@ pub struct Args {
 /// Value of a curve at duration `t` by linear interpolation (`INFINITY` outside or where a
 /// neighbour is infeasible).
 pub fn at(c: &EnergyCurves, values: &[f64], t: f64) -> f64 {
-    let d = &c.durations;
-    if d.is_empty() || t < d[0] - 1e-12 || t > d[d.len() - 1] + 1e-12 {
-        return f64::INFINITY;
-    }
-    let i = d
-        .partition_point(|&x| x <= t)
-        .saturating_sub(1)
-        .min(d.len() - 1);
-    if i + 1 >= d.len() {
-        return values[i];
-    }
-    let w = ((t - d[i]) / (d[i + 1] - d[i])).clamp(0.0, 1.0);
-    if w == 0.0 {
-        return values[i];
-    }
-    (1.0 - w) * values[i] + w * values[i + 1]
+    scaling::interp_at(&c.durations, values, t)
 }
 
 fn num(v: f64, digits: usize) -> String {

@@ -246,21 +246,29 @@ impl OperationScaling {
     }
 
     /// The run whose energy function is least at `duration` (the coarsest on ties), as used by
-    /// [`dynamic_curve`](Self::dynamic_curve); the whole-range run outside every refinement.
-    pub fn model_at(&self, duration: f64) -> &DpModel {
-        let mut best = (&self.dp, f64::INFINITY);
+    /// [`dynamic_curve`](Self::dynamic_curve) — the whole-range run outside every refinement —
+    /// with its layers kept for the traceback ([`dp::best_profile`]).
+    pub fn run_at(&self, duration: f64) -> (&DpModel, DpData) {
+        let mut best: Option<(&DpModel, DpData, f64)> = None;
         for m in self.models() {
             let d = m.durations();
             if d.last().is_none_or(|&top| duration > top * (1.0 + 1e-12)) {
                 continue;
             }
             let mut data = DpData::new(m);
-            let e = interp_at(&d, &dp::energy_function(m, &mut data, false), duration);
-            if e < best.1 {
-                best = (m, e);
+            let e = interp_at(&d, &dp::energy_function(m, &mut data, true), duration);
+            if best.as_ref().is_none_or(|b| e < b.2) {
+                best = Some((m, data, e));
             }
         }
-        best.0
+        match best {
+            Some((m, data, _)) => (m, data),
+            None => {
+                let mut data = DpData::new(&self.dp);
+                dp::forward(&self.dp, &mut data, true);
+                (&self.dp, data)
+            }
+        }
     }
 
     /// Holding power at the reference's start and end poses, W.
@@ -310,7 +318,7 @@ impl OperationScaling {
 
 /// `values` at `t` on increasing `durations`, linear in between; `INFINITY` outside or next to
 /// an infeasible point.
-fn interp_at(durations: &[f64], values: &[f64], t: f64) -> f64 {
+pub fn interp_at(durations: &[f64], values: &[f64], t: f64) -> f64 {
     let (Some(&first), Some(&last)) = (durations.first(), durations.last()) else {
         return f64::INFINITY;
     };

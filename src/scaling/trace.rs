@@ -7,7 +7,7 @@
 //! ([`crate::trajectory::export::evaluate`], not the DP's coefficient tables), the energy of
 //! those samples by the trapezoidal rule, and its relative difference to the DP's own E*(t_f).
 
-use super::dp::{self, DpData, NuProfile};
+use super::dp::{self, NuProfile};
 use super::{OperationScaling, ScalingError};
 use crate::trajectory::export::{self, Sampled, Table};
 
@@ -92,9 +92,7 @@ pub fn trace(
     let (profile, dp_energy) = match strategy {
         Strategy::Dynamic => {
             // The run the energy function takes its value from at this duration.
-            let run = s.model_at(duration);
-            let mut data = DpData::new(run);
-            dp::forward(run, &mut data, true);
+            let (run, data) = s.run_at(duration);
             let p = dp::best_profile(run, &data, duration)?;
             let e = p.dp_energy;
             (p, e)

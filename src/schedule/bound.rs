@@ -24,7 +24,7 @@ use crate::milp::{Origin, Sense, SolveOptions};
 use crate::model::{Cell, Node, OpId, RobotId, TaskId, ZoneId};
 use crate::span::Span;
 
-use super::compile::{Compiled, DisjunctionKind, Goal, compile};
+use super::compile::{Compiled, Goal, compile};
 use super::input::Inputs;
 
 /// The sub-cell of the robots `keep` (in the cell's order): their operations, tasks, and the
@@ -146,19 +146,7 @@ pub fn add_pair_bounds(
     nodes: u64,
 ) -> usize {
     let nr = cell.robots.len();
-    let mut share = vec![false; nr * nr];
-    for d in &c.disjunctions {
-        if let DisjunctionKind::Zone(_) = d.kind {
-            let robot = |o: OpId| cell.operations.get(o.0).map(|x| x.robot.0);
-            if let (Some(a), Some(b)) = (robot(d.first), robot(d.second))
-                && a != b
-                && a < nr
-                && b < nr
-            {
-                share[a.min(b) * nr + a.max(b)] = true;
-            }
-        }
-    }
+    let pairs = c.sharing_pairs(cell);
     let dur_max: Vec<f64> = c.dur.iter().map(|k| c.problem.columns[k.0].upper).collect();
     let by_name: HashMap<String, usize> = c
         .problem
@@ -168,22 +156,17 @@ pub fn add_pair_bounds(
         .map(|(k, col)| (col.name.clone(), k))
         .collect();
     let mut added = 0;
-    for a in 0..nr {
-        for b in a + 1..nr {
-            if !share[a * nr + b] {
-                continue;
-            }
-            let label = format!("{}|{}", cell.robots[a].name, cell.robots[b].name);
-            let group = [RobotId(a), RobotId(b)];
-            let g = Group {
-                robots: &group,
-                zone: None,
-                name: format!("pair[{label}]"),
-                label,
-            };
-            if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
-                added += 1;
-            }
+    for (a, b) in pairs {
+        let label = format!("{}|{}", cell.robots[a].name, cell.robots[b].name);
+        let group = [RobotId(a), RobotId(b)];
+        let g = Group {
+            robots: &group,
+            zone: None,
+            name: format!("pair[{label}]"),
+            label,
+        };
+        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
+            added += 1;
         }
     }
     // Zones of four robots or more: with only that zone's bookings, its robots' sub-cell sees

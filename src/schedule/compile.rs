@@ -87,6 +87,30 @@ pub struct Compiled {
     pub decided_pairs: usize,
 }
 
+impl Compiled {
+    /// Pairs of robots `(a, b)`, `a < b`, in increasing order, that some zone's order binary
+    /// joins (the neighbours of the pair bounds and of the LNS).
+    pub fn sharing_pairs(&self, cell: &Cell) -> Vec<(usize, usize)> {
+        let nr = cell.robots.len();
+        let mut share = vec![false; nr * nr];
+        let robot = |o: OpId| cell.operations.get(o.0).map(|x| x.robot.0);
+        for d in &self.disjunctions {
+            if let (DisjunctionKind::Zone(_), Some(a), Some(b)) =
+                (d.kind, robot(d.first), robot(d.second))
+                && a != b
+                && a < nr
+                && b < nr
+            {
+                share[a.min(b) * nr + a.max(b)] = true;
+            }
+        }
+        (0..nr)
+            .flat_map(|a| (a + 1..nr).map(move |b| (a, b)))
+            .filter(|&(a, b)| share[a * nr + b])
+            .collect()
+    }
+}
+
 /// The cycle bound in seconds for `bound` given the minimum cycle time.
 pub fn bound_seconds(bound: Option<CycleBound>, min_cycle: f64) -> f64 {
     match bound {

@@ -87,33 +87,16 @@ pub fn neighbourhoods(cell: &Cell, c: &Compiled) -> Vec<Vec<usize>> {
     };
     let nd = c.disjunctions.len();
     let mut out: Vec<Vec<usize>> = Vec::new();
-    let nr = cell.robots.len();
-    let mut share = vec![false; nr * nr];
-    for d in 0..nd {
-        if let [Some(a), Some(b)] = robots_of(d)
-            && a != b
-            && a.0 < nr
-            && b.0 < nr
-        {
-            share[a.0 * nr + b.0] = true;
-            share[b.0 * nr + a.0] = true;
-        }
-    }
-    for a in 0..nr {
-        for b in a + 1..nr {
-            if !share[a * nr + b] {
-                continue;
-            }
-            let free: Vec<usize> = (0..nd)
-                .filter(|&d| {
-                    robots_of(d)
-                        .into_iter()
-                        .flatten()
-                        .any(|r| r.0 == a || r.0 == b)
-                })
-                .collect();
-            out.push(free);
-        }
+    for (a, b) in c.sharing_pairs(cell) {
+        let free: Vec<usize> = (0..nd)
+            .filter(|&d| {
+                robots_of(d)
+                    .into_iter()
+                    .flatten()
+                    .any(|r| r.0 == a || r.0 == b)
+            })
+            .collect();
+        out.push(free);
     }
 
     for z in 0..cell.zones.len() {
