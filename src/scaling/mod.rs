@@ -131,6 +131,73 @@ pub fn joint_drives(robot: &RobotModel) -> Vec<JointDrive> {
         .collect()
 }
 
+/// Scratch of [`project_rows`]: RNEA data and joint buffers, built once per robot.
+pub struct RowScratch {
+    data: dynamics::Data,
+    pc: dynamics::PathCoefficients,
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+}
+
+impl RowScratch {
+    /// Scratch for `robot`.
+    pub fn new(robot: &RobotModel) -> RowScratch {
+        let dof = robot.dof();
+        RowScratch {
+            data: dynamics::Data::new(robot),
+            pc: dynamics::PathCoefficients::new(dof),
+            q: vec![0.0; dof],
+            dq: vec![0.0; dof],
+            ddq: vec![0.0; dof],
+        }
+    }
+}
+
+/// The path-projected rows of eq. (5) of `reference` on `robot` at `tau` (three RNEA passes),
+/// one per joint into `rows`; the one place the DP and the exact solver take them from.
+pub fn project_rows(
+    robot: &RobotModel,
+    reference: &Reference,
+    tau: f64,
+    w: &mut RowScratch,
+    rows: &mut [JointRow],
+) {
+    reference.eval(tau, &mut w.q, &mut w.dq, &mut w.ddq);
+    dynamics::project(robot, &mut w.data, &w.q, &w.dq, &w.ddq, &mut w.pc);
+    let at_end = tau >= reference.t0;
+    for (i, r) in rows.iter_mut().enumerate() {
+        // Coulomb friction acts as soon as the joint moves. At the path's rest ends
+        // (q' = 0) take the direction it moves in next to them (q'' at the start, −q''
+        // at the end), not sign(0) = 0: otherwise the coefficients interpolated over
+        // the first and last sub-step carry less friction than the moving robot has,
+        // and at long durations the optimum creeps there (puma.reach at 4.75·T0: 3.7 %
+        // below the energy recomputed from its own trajectory).
+        let (dq, ddq) = (w.dq[i], w.ddq[i]);
+        let coulomb = if dq == 0.0 {
+            let dir = if at_end { -ddq } else { ddq };
+            let f = robot.joints.get(i).map_or(0.0, |j| j.coulomb);
+            if dir > 0.0 {
+                f
+            } else if dir < 0.0 {
+                -f
+            } else {
+                0.0
+            }
+        } else {
+            w.pc.coulomb[i]
+        };
+        *r = JointRow {
+            a: w.pc.a[i],
+            b: w.pc.b[i],
+            c: w.pc.c[i],
+            d: w.pc.g[i] + coulomb,
+            dq,
+            ddq,
+        };
+    }
+}
+
 /// Path-projected samples of `reference` on `robot`: `n` uniform τ points, inverse dynamics
 /// (three RNEA passes) once per point.
 pub fn path_samples(
@@ -138,48 +205,14 @@ pub fn path_samples(
     reference: &Reference,
     n: usize,
 ) -> Result<PathSamples, SampleError> {
-    let dof = robot.dof();
-    let mut data = dynamics::Data::new(robot);
-    let mut pc = dynamics::PathCoefficients::new(dof);
-    let (mut q, mut dq, mut ddq) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
+    let mut w = RowScratch::new(robot);
     PathSamples::from_fn(
         reference.t0,
         n,
         joint_drives(robot),
         robot.joint_bounds(),
         |tau, rows: &mut [JointRow]| -> Result<(), SampleError> {
-            reference.eval(tau, &mut q, &mut dq, &mut ddq);
-            dynamics::project(robot, &mut data, &q, &dq, &ddq, &mut pc);
-            let at_end = tau >= reference.t0;
-            for (i, r) in rows.iter_mut().enumerate() {
-                // Coulomb friction acts as soon as the joint moves. At the path's rest ends
-                // (q' = 0) take the direction it moves in next to them (q'' at the start, −q''
-                // at the end), not sign(0) = 0: otherwise the coefficients interpolated over
-                // the first and last sub-step carry less friction than the moving robot has,
-                // and at long durations the optimum creeps there (puma.reach at 4.75·T0: 3.7 %
-                // below the energy recomputed from its own trajectory).
-                let coulomb = if dq[i] == 0.0 {
-                    let dir = if at_end { -ddq[i] } else { ddq[i] };
-                    let f = robot.joints.get(i).map_or(0.0, |j| j.coulomb);
-                    if dir > 0.0 {
-                        f
-                    } else if dir < 0.0 {
-                        -f
-                    } else {
-                        0.0
-                    }
-                } else {
-                    pc.coulomb[i]
-                };
-                *r = JointRow {
-                    a: pc.a[i],
-                    b: pc.b[i],
-                    c: pc.c[i],
-                    d: pc.g[i] + coulomb,
-                    dq: dq[i],
-                    ddq: ddq[i],
-                };
-            }
+            project_rows(robot, reference, tau, &mut w, rows);
             Ok(())
         },
     )

@@ -129,6 +129,34 @@ impl Reference {
         }
     }
 
+    /// The τ values in `(0, t0)` where `q0` is not smooth, increasing, without duplicates (to
+    /// 1e-12·T0): every path coefficient is smooth between two of them, so a quadrature that
+    /// splits at them integrates the reference exactly (see `docs/scaling.md`). For a waypoint
+    /// path: the TOPP-RA grid times (`s̈` jumps), the times the spline's knots are passed (the
+    /// third derivative jumps) and the times a joint reverses (Coulomb friction flips sign). For
+    /// imported samples: the sample times and the reversals of the time spline.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = match &self.interp {
+            Interp::Time { spline } => {
+                let mut v = spline.knots().to_vec();
+                v.extend(spline.turning_points());
+                v
+            }
+            Interp::Path { spline, profile } => {
+                let mut v = profile.t.clone();
+                let mut s_marks = spline.knots().to_vec();
+                s_marks.extend(spline.turning_points());
+                v.extend(s_marks.iter().filter_map(|&s| profile.time_at(s)));
+                v
+            }
+        };
+        let tol = 1e-12 * self.t0.max(f64::MIN_POSITIVE);
+        out.retain(|&t| t.is_finite() && t > tol && t < self.t0 - tol);
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|a, b| (*a - *b).abs() <= tol);
+        out
+    }
+
     /// `q0`, `dq0/dtau` and `d²q0/dtau²` at `tau` (clamped to `[0, t0]`). Exact for waypoint
     /// paths (spline of `s` composed with the piecewise-constant `s̈` of TOPP-RA); the time
     /// spline for imported samples. Each slice must hold [`Reference::dof`] values (shorter

@@ -211,6 +211,41 @@ impl CubicSpline {
         &self.knots
     }
 
+    /// Where some coordinate's first derivative changes sign inside a segment: the roots of
+    /// `c1 + 2 c2 d + 3 c3 d²` strictly inside each segment, increasing. With the knots these
+    /// are the points where a joint reverses (its Coulomb friction flips sign).
+    pub fn turning_points(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        for (k, w) in self.knots.windows(2).enumerate() {
+            let len = w[1] - w[0];
+            for c in &self.coeffs[k * self.dim..(k + 1) * self.dim] {
+                let (a, b, cc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+                let mut push = |d: f64| {
+                    if d.is_finite() && d > 1e-12 * len && d < len * (1.0 - 1e-12) {
+                        out.push(w[0] + d);
+                    }
+                };
+                if a.abs() <= 1e-14 * (b.abs() + cc.abs()) {
+                    if b != 0.0 {
+                        push(-cc / b);
+                    }
+                    continue;
+                }
+                let disc = b * b - 4.0 * a * cc;
+                if disc > 0.0 {
+                    // Stable quadratic roots.
+                    let qq = -0.5 * (b + b.signum() * disc.sqrt());
+                    push(qq / a);
+                    if qq != 0.0 {
+                        push(cc / qq);
+                    }
+                }
+            }
+        }
+        out.sort_by(f64::total_cmp);
+        out
+    }
+
     /// The segment that contains `x` (clamped to the knot range).
     pub fn segment(&self, x: f64) -> usize {
         let last = self.knots.len() - 2;

@@ -221,6 +221,30 @@ impl Profile {
         self.t.last().copied().unwrap_or(0.0)
     }
 
+    /// The time at which the path parameter reaches `s` (strictly inside the grid), exact for
+    /// the piecewise-constant `s̈`: within segment `i`, `s − s_i = ṡ_i τ + u_i τ²/2` solved in
+    /// the cancellation-free form `τ = 2(s − s_i)/(ṡ_i + √(ṡ_i² + 2u_i(s − s_i)))`.
+    pub fn time_at(&self, s: f64) -> Option<f64> {
+        let n = self.s.len();
+        if n < 2 || !(s > self.s[0] && s < self.s[n - 1]) {
+            return None;
+        }
+        let i = self
+            .s
+            .partition_point(|&x| x <= s)
+            .saturating_sub(1)
+            .min(n - 2);
+        let ds = s - self.s[i];
+        let sd0 = self.x[i].max(0.0).sqrt();
+        let disc = (self.x[i].max(0.0) + 2.0 * self.u[i] * ds).max(0.0);
+        let den = sd0 + disc.sqrt();
+        if den <= 0.0 {
+            return None;
+        }
+        let t = self.t[i] + 2.0 * ds / den;
+        t.is_finite().then(|| t.min(self.t[i + 1]))
+    }
+
     /// `(s, ṡ, s̈)` at time `t` (clamped to `[0, duration]`); exact for the piecewise-constant
     /// `s̈`: within segment `i`, `s = s_i + ṡ_i τ + u_i τ² / 2` with `τ = t - t_i`.
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
