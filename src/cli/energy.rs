@@ -67,6 +67,13 @@ pub struct Args {
     /// `energy.robot.op.svg`).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Compare the DP with the exact optimum of the convex formulation (an SOCP per
+    /// duration): at the scheduler's breakpoints and at every `--at`.
+    #[arg(long, conflicts_with_all = ["csv", "json", "plot"])]
+    pub exact: bool,
+    /// Durations for `--exact`, in seconds (`0.8s`, `750ms`) or percent of T0 (`150%`).
+    #[arg(long, value_delimiter = ',', requires = "exact")]
+    pub at: Vec<String>,
     /// DP grid overrides.
     #[command(flatten)]
     pub grid: GridArgs,
@@ -240,6 +247,16 @@ fn write(path: &Path, text: &str) -> CmdResult {
 pub fn run(args: &Args) -> CmdResult {
     let cell = super::load_cell(&args.file)?;
     let grid = args.grid.apply(cell.settings.dp)?;
+    if args.exact {
+        let ops: Vec<OpId> = match &args.op {
+            Some(name) => vec![super::find_op(&cell, name)?],
+            None => (0..cell.operations.len())
+                .map(OpId)
+                .filter(|&o| matches!(cell.op(o).kind, crate::model::OperationKind::Move(_)))
+                .collect(),
+        };
+        return super::certify::run(&cell, &ops, grid, &args.at);
+    }
     let curves: Vec<(String, EnergyCurves)> = match &args.op {
         Some(name) => {
             let op = super::find_op(&cell, name)?;

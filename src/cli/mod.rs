@@ -11,6 +11,7 @@ use crate::diagnostic::{self, Diagnostic};
 use crate::model::{Cell, OpId, OperationKind};
 use crate::span::SourceMap;
 
+pub mod certify;
 pub mod check;
 pub mod compile;
 pub mod dynamics;

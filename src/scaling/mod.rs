@@ -10,6 +10,7 @@
 //! samples ([`projected`], inverse dynamics once per sample) → [`dp::DpModel`] → forward run.
 
 pub mod dp;
+pub mod exact;
 pub mod projected;
 pub mod trace;
 
