@@ -311,6 +311,8 @@ pub enum ScalingArg {
     Dynamic,
     /// Uniform stretching of the time-optimal trajectory.
     Linear,
+    /// The exact optimum of the convex formulation (an SOCP; `scaling::exact`).
+    Exact,
 }
 
 /// The trajectory of `op` stretched to `duration` (text such as `2.5s`), sampled every `period`
@@ -339,6 +341,7 @@ pub fn scaled_motion(
     let strategy = match strategy {
         ScalingArg::Dynamic => scaling::trace::Strategy::Dynamic,
         ScalingArg::Linear => scaling::trace::Strategy::Linear,
+        ScalingArg::Exact => return exact_motion(cell, op, &s, t, period),
     };
     let traced = scaling::trace::trace(&s, t, strategy, period)
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
@@ -356,6 +359,37 @@ pub fn scaled_motion(
     );
     let label = format!("{kind}, {:.4} s", traced.duration);
     Ok((traced.table.motion, traced.duration, label))
+}
+
+/// [`scaled_motion`] with the exact optimum: the SOCP's trajectory of duration `t` (the motion,
+/// then rest at its end pose if it is shorter), its energy next to the recomputed one.
+fn exact_motion(
+    cell: &Cell,
+    op: OpId,
+    s: &scaling::OperationScaling,
+    t: f64,
+    period: f64,
+) -> Result<(crate::trajectory::export::Sampled, f64, String), CliError> {
+    use scaling::exact::{self, ExactModel, ExactOptions};
+    let name = cell.op(op).qualified_name();
+    let fail = |e: exact::ExactError| CliError::message(format!("{name}: {e}"));
+    let opts = ExactOptions::default();
+    let sol = ExactModel::new(s, &opts)
+        .and_then(|m| m.solve(t, &opts))
+        .map_err(fail)?;
+    let tr = exact::trace(s, &sol, period);
+    println!(
+        "exact optimum to {:.4} s ({:.4} x T0; motion {:.4} s): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %), lower bound {:.3} J, dE/dt_f {:.3} J/s",
+        t,
+        t / s.dp.t0,
+        sol.motion_duration,
+        tr.predicted,
+        tr.energy,
+        100.0 * tr.rel_diff,
+        sol.lower_bound,
+        sol.slope
+    );
+    Ok((tr.table.motion, t, format!("exact optimum, {t:.4} s")))
 }
 
 /// The power profile of a sampled trajectory (paper Fig. 3).

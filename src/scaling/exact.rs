@@ -23,8 +23,9 @@
 //!   epigraphs. Without viscous friction the problem is convex and its optimum exact.
 //! - Viscous friction: the concave `ν = √β` terms are replaced by their tangent at the last
 //!   iterate (an upper model; majorise–minimise, each solve lowers the true energy) until the
-//!   energy settles, and once by their secant over `[0, β_max]` (a convex lower model) whose
-//!   dual objective is the certified lower bound.
+//!   energy settles. The lower model uses one ν per node in both the copper and the viscous
+//!   term, with `β/√β_max ≤ ν ≤ √β` (secant below, cone above; convex, and every true profile
+//!   is in it); its dual objective is the certified lower bound.
 //! - Limits at both ends of every segment with that segment's u, as in TOPP-RA and the DP:
 //!   `β ≤ 1` (ν ≤ 1), velocity (`β ≤ (v/q0')²`), acceleration and torque (affine; a viscous ν
 //!   in a torque row takes the tangent or the secant, whichever keeps the model on its side).
@@ -270,31 +271,53 @@ fn gauss(n: usize) -> (&'static [f64], &'static [f64]) {
     }
 }
 
-/// The τ grid: 0, T0, the breakpoints, the DP step boundaries and `segments` uniform points;
-/// a uniform point closer than a tenth of the uniform spacing to a kept point is dropped, and
-/// a DP boundary within 1e-7·T0 of a breakpoint is.
+/// The τ grid: 0, T0, the breakpoints, the DP step boundaries and `segments` uniform points.
+/// Points closer than 2e-4·T0 are merged (a sliver that thin changes no integral measurably and
+/// would make the problem ill-conditioned: u of a segment is Δβ/(2Δτ)); a DP boundary within a
+/// fiftieth of a DP step, and a uniform point within a tenth of the uniform spacing, of a kept
+/// point are dropped.
 fn grid(t0: f64, breakpoints: &[f64], n_tau: usize, segments: usize) -> Vec<f64> {
-    let mut keep: Vec<f64> = vec![0.0, t0];
-    keep.extend_from_slice(breakpoints);
-    keep.sort_by(f64::total_cmp);
+    let merge = |v: &mut Vec<f64>, tol: f64| {
+        v.sort_by(f64::total_cmp);
+        let mut out: Vec<f64> = Vec::with_capacity(v.len());
+        for &x in v.iter() {
+            if out.last().is_none_or(|&l| x - l > tol) {
+                out.push(x);
+            }
+        }
+        // The path's end stays exact.
+        if let Some(l) = out.last_mut() {
+            *l = l.max(t0);
+        }
+        *v = out;
+    };
     let near = |v: &[f64], x: f64, tol: f64| {
         let i = v.partition_point(|&y| y < x);
         (i < v.len() && (v[i] - x).abs() <= tol) || (i > 0 && (x - v[i - 1]).abs() <= tol)
     };
-    let mut dp: Vec<f64> = (1..n_tau)
-        .map(|k| t0 * k as f64 / n_tau as f64)
-        .filter(|&x| !near(&keep, x, 1e-7 * t0))
+    let mut keep: Vec<f64> = vec![0.0];
+    keep.extend(
+        breakpoints
+            .iter()
+            .copied()
+            .filter(|&x| x > 2e-4 * t0 && x < t0 * (1.0 - 2e-4)),
+    );
+    keep.push(t0);
+    merge(&mut keep, 2e-4 * t0);
+    let step = t0 / n_tau.max(1) as f64;
+    let dp: Vec<f64> = (1..n_tau)
+        .map(|k| k as f64 * step)
+        .filter(|&x| !near(&keep, x, 0.02 * step))
         .collect();
-    keep.append(&mut dp);
+    keep.extend(dp);
     keep.sort_by(f64::total_cmp);
     let spacing = t0 / segments.max(1) as f64;
     let uniform: Vec<f64> = (1..segments)
-        .map(|k| t0 * k as f64 / segments as f64)
+        .map(|k| k as f64 * spacing)
         .filter(|&x| !near(&keep, x, 0.1 * spacing))
         .collect();
     keep.extend(uniform);
-    keep.sort_by(f64::total_cmp);
-    keep.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * t0);
+    merge(&mut keep, 1e-9 * t0);
     keep
 }
 
@@ -705,8 +728,13 @@ impl ExactModel {
             p.nonneg.push(Aff::var(b + i, 1.0));
             p.nonneg.push(Aff::var(b + i, -1.0).constant(self.ub[i]));
             p.nonneg.push(Aff::var(r + i, 1.0));
-            // r_i² ≤ β_i
+            // r_i² ≤ β_i; in the lower model also r_i ≥ β_i/√β_max, so that r_i can stand for
+            // ν in the torque rows (a relaxation: r_i = √β_i is always allowed).
             p.rotated(&[Aff::var(r + i, 1.0)], &Aff::var(b + i, 1.0), &one);
+            if matches!(side, Side::Lower(_)) {
+                let secant = nu_aff(&Aff::var(b + i, 1.0), 0.0, self.ub[i], false);
+                p.nonneg.push(Aff::var(r + i, 1.0).plus(&secant, -1.0));
+            }
         }
         let mut total = Aff::constant_only(limit);
         for i in 0..n - 1 {
@@ -719,7 +747,7 @@ impl ExactModel {
         }
         let duration_row = p.nonneg.len();
         p.nonneg.push(total);
-        self.limit_rows(&mut p, b, side, active);
+        self.limit_rows(&mut p, (b, r), side, active);
         for q in 0..self.nodes.len() {
             self.energy_block(&mut p, b, q, side);
         }
@@ -737,7 +765,7 @@ impl ExactModel {
 
     /// The acceleration and torque rows of `active`: at one end of a segment, with its u
     /// (eq. 4–5), both signs.
-    fn limit_rows(&self, p: &mut Program, b: usize, side: Side, active: &[Limit]) {
+    fn limit_rows(&self, p: &mut Program, (b, r): (usize, usize), side: Side, active: &[Limit]) {
         let dof = self.dof;
         for l in active {
             let (i, end) = (l.seg, l.end as usize);
@@ -751,7 +779,11 @@ impl ExactModel {
                 let beta = Aff::var(b + at, 1.0);
                 for sign in [-1.0, 1.0] {
                     let k = sign * rw.c;
-                    let nu = nu_aff(&beta, side.bar()[at], self.ub[at], side.over(k));
+                    // Lower model: r_at, which lies between the secant and √β (see solve_model).
+                    let nu = match side {
+                        Side::Upper(_) => nu_aff(&beta, side.bar()[at], self.ub[at], side.over(k)),
+                        Side::Lower(_) => Aff::var(r + at, 1.0),
+                    };
                     p.nonneg.push(lim.clone().plus(&lin, sign).plus(&nu, k));
                 }
             } else {
@@ -776,10 +808,19 @@ impl ExactModel {
         let beta = Aff::var(b + i, 1.0 - node.x).add(b + i + 1, node.x);
         let bar = (1.0 - node.x) * side.bar()[i] + node.x * side.bar()[i + 1];
         let ub = (1.0 - node.x) * self.ub[i] + node.x * self.ub[i + 1];
-        // The viscous ν terms have non-negative weights in an objective: `over` as for −k.
-        let nu = nu_aff(&beta, bar, ub, side.over(-1.0));
         let rho = Aff::var(p.vars(1), 1.0);
         p.rotated(std::slice::from_ref(&rho), &beta, &Aff::constant_only(1.0));
+        // The viscous ν terms (non-negative weights). Upper model: the tangent at the last
+        // iterate. Lower model: ρ itself, with ρ between the secant and √β — one ν for the
+        // copper and the viscous term, so the bound is far tighter than a secant alone.
+        let nu = match side {
+            Side::Upper(_) => nu_aff(&beta, bar, ub, true),
+            Side::Lower(_) => {
+                let secant = nu_aff(&beta, bar, ub, false);
+                p.nonneg.push(rho.clone().plus(&secant, -1.0));
+                rho.clone()
+            }
+        };
         let mut scaled = Vec::with_capacity(dof);
         let mut rest = Vec::with_capacity(dof);
         for (rw, dr) in rows.iter().zip(&self.drives) {
