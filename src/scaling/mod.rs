@@ -318,11 +318,33 @@ impl OperationScaling {
         (start, end)
     }
 
-    /// Runs the DP (every run, [`dynamic_curve`](Self::dynamic_curve)) and the baselines on
-    /// its t_f points.
+    /// Runs the DP (every run, [`dynamic_curve`](Self::dynamic_curve)), lets each duration
+    /// finish early and hold ([`finish_then_hold`]), and adds the baselines on its t_f points.
     pub fn curves(&self) -> EnergyCurves {
         let (durations, dynamic) = self.dynamic_curve();
+        let (dynamic, _) = finish_then_hold(&durations, &dynamic, self.holding_powers().1);
         self.curves_from(durations, dynamic)
+    }
+
+    /// The duration of the motion that the energy function at `duration` stands for: `duration`
+    /// itself, or a shorter one followed by holding still at the end pose when that is cheaper
+    /// ([`finish_then_hold`]).
+    pub fn motion_duration(&self, duration: f64) -> f64 {
+        let (ts, vs) = self.dynamic_curve();
+        let hold = self.holding_powers().1;
+        let i = ts.partition_point(|&t| t <= duration * (1.0 + 1e-12));
+        let own = interp_at(&ts, &vs, duration);
+        let (ts, vs) = (&ts[..i], &vs[..i]);
+        let best = ts
+            .iter()
+            .zip(vs)
+            .filter(|&(_, v)| v.is_finite())
+            .map(|(&t, &v)| (t, v + hold * (duration - t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        match best {
+            Some((t, v)) if v < own => t,
+            _ => duration,
+        }
     }
 
     /// The baselines around a DP result at `durations`.
@@ -348,6 +370,35 @@ impl OperationScaling {
             hold_power_start: hold_start,
         }
     }
+}
+
+/// The energy function of a motion that may finish early and then hold still at its end pose
+/// with power `hold` (W) — what the scheduler charges for the idle time after an operation:
+/// `E'(t_f) = min(E(t_f), min over t_j < t_f of E(t_j) + hold · (t_f − t_j))`, and per point the
+/// duration of the motion it stands for. Where slowing down costs more than holding still (long
+/// durations, `docs/scaling.md`) the motion ends early; elsewhere `E' = E`. Increasing
+/// `durations`; `INFINITY` stays where nothing earlier is feasible.
+pub fn finish_then_hold(durations: &[f64], values: &[f64], hold: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut out = Vec::with_capacity(values.len());
+    let mut motion = Vec::with_capacity(values.len());
+    let mut best: Option<(f64, f64)> = None; // (E(t_j) − hold·t_j, t_j)
+    for (&t, &v) in durations.iter().zip(values) {
+        let early = best.map(|(c, tj)| (c + hold * t, tj));
+        match early {
+            Some((e, tj)) if e < v => {
+                out.push(e);
+                motion.push(tj);
+            }
+            _ => {
+                out.push(v);
+                motion.push(t);
+            }
+        }
+        if v.is_finite() && best.is_none_or(|(c, _)| v - hold * t < c) {
+            best = Some((v - hold * t, t));
+        }
+    }
+    (out, motion)
 }
 
 /// `values` at `t` on increasing `durations`, linear in between; `INFINITY` outside or next to

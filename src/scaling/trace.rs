@@ -27,7 +27,8 @@ pub struct Traced {
     pub strategy: Strategy,
     /// The requested duration, s.
     pub requested: f64,
-    /// The duration of the traced τ(t), s (equals `requested` up to rounding).
+    /// The duration of the traced trajectory, s (equals `requested` up to rounding; a motion
+    /// that ends early holds still at its end pose for the rest).
     pub duration: f64,
     /// The DP's ν profile (dynamic strategy only).
     pub profile: Option<NuProfile>,
@@ -91,10 +92,12 @@ pub fn trace(
     let n_tau = m.grid.n_tau;
     let (profile, dp_energy) = match strategy {
         Strategy::Dynamic => {
-            // The run the energy function takes its value from at this duration.
-            let (run, data) = s.run_at(duration);
-            let p = dp::best_profile(run, &data, duration)?;
-            let e = p.dp_energy;
+            // The motion the energy function stands for (it may end early and hold), from the
+            // run the function takes its value from there.
+            let motion = s.motion_duration(duration);
+            let (run, data) = s.run_at(motion);
+            let p = dp::best_profile(run, &data, motion)?;
+            let e = p.dp_energy + s.holding_powers().1 * (duration - p.duration).max(0.0);
             (p, e)
         }
         Strategy::Linear => {
@@ -128,12 +131,21 @@ pub fn trace(
         delta: m.delta,
     };
     let dof = s.robot.dof();
-    let times = ticks(profile.duration, period);
+    // A motion that ends early holds still at its end pose up to the requested duration.
+    let total = match strategy {
+        Strategy::Dynamic => duration.max(profile.duration),
+        Strategy::Linear => profile.duration,
+    };
+    let times = ticks(total, period);
     let mut motion = Sampled::default();
     let mut taus = Vec::with_capacity(times.len());
     let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     for &t in &times {
-        let (tau, nu, u) = timing.at(t);
+        let (tau, nu, u) = if t < profile.duration {
+            timing.at(t)
+        } else {
+            (s.reference.t0, 0.0, 0.0)
+        };
         let tau = tau.clamp(0.0, s.reference.t0);
         s.reference.eval(tau, &mut q, &mut dq0, &mut ddq0);
         // eq. (3)–(4)
@@ -159,7 +171,7 @@ pub fn trace(
     Ok(Traced {
         strategy,
         requested: duration,
-        duration: profile.duration,
+        duration: total,
         profile: match strategy {
             Strategy::Dynamic => Some(profile.clone()),
             Strategy::Linear => None,
