@@ -21,7 +21,7 @@
 
 use cellc::milp::SolveOptions;
 use cellc::model::{Cell, Scaling};
-use cellc::schedule::{self, Inputs, MotionCurves, generate};
+use cellc::schedule::{self, Inputs, MotionCurves, ScheduleOptions, generate};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 mod common;
@@ -29,12 +29,14 @@ use common::CpuTime;
 
 fn run(cell: &Cell, curves: &[Option<MotionCurves>], gap: f64, limit: f64) -> f64 {
     let inp = Inputs::from_cell(cell, curves, Scaling::Dynamic).expect("inputs");
-    let opts = SolveOptions {
+    let opts: ScheduleOptions = SolveOptions {
         time_limit: Some(limit),
         gap,
         threads: Some(1),
         seed: 0,
-    };
+        ..Default::default()
+    }
+    .into();
     let mc = schedule::min_cycle(cell, &inp, &opts).expect("min cycle");
     let s = schedule::solve_at(cell, &inp, 1.1 * mc.seconds, &mc, &opts).expect("solve");
     assert!(s.check.ok());

@@ -3,9 +3,9 @@
 //! compiler), the checker, infeasibility answers, LP determinism and snapshots, sweep
 //! monotonicity.
 
-use cellc::milp::{SolveOptions, SolveStatus};
+use cellc::milp::{Limit, SolveOptions, SolveStatus};
 use cellc::model::*;
-use cellc::schedule::{self, Inputs, ScheduleError};
+use cellc::schedule::{self, Inputs, ScheduleError, ScheduleOptions};
 use cellc::span::{SourceMap, Span};
 
 /// A tiny builder for cells in code.
@@ -110,7 +110,13 @@ fn opts() -> SolveOptions {
         gap: 1e-9,
         threads: Some(1),
         seed: 0,
+        ..Default::default()
     }
+}
+
+/// The scheduler's options around `o` (default pair bounds and LNS).
+fn sched(o: &SolveOptions) -> ScheduleOptions {
+    o.clone().into()
 }
 
 fn inputs(cell: &Cell) -> Inputs {
@@ -136,7 +142,7 @@ fn two_robots_one_zone_matches_closed_form() {
     b.cell.settings.pwl_tolerance = PwlTolerance::Relative(1e-4);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let s = schedule::solve(&cell, &inp, abs(10.0), &opts()).expect("solve");
+    let s = schedule::solve(&cell, &inp, abs(10.0), &sched(&opts())).expect("solve");
     assert_eq!(s.status, SolveStatus::Optimal);
     assert!(
         (s.min_cycle.seconds - 5.0).abs() < 1e-6,
@@ -311,10 +317,10 @@ fn three_robots_two_zones_match_brute_force_over_all_orderings() {
             vec![tb.ops[0], *tb.ops.last().unwrap()],
         ), // R1: a | b
     ];
-    let mc = schedule::min_cycle(&cell, &inp, &opts()).expect("min cycle");
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
     for ratio in [1.0, 1.15, 1.4] {
         let bound = ratio * mc.seconds;
-        let s = schedule::solve_at(&cell, &inp, bound, &mc, &opts()).expect("solve");
+        let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
         assert_eq!(s.status, SolveStatus::Optimal);
         assert!(s.check.ok(), "{:?}", s.check.violations);
         let (lb, ub) = brute_force(&cell, &polys, &inp, bound, &pairs);
@@ -389,7 +395,7 @@ fn nonconvex_table_uses_incremental_binaries_and_finds_the_best_breakpoint() {
     let cell = b.cell;
     let mut inp = inputs(&cell);
     inp.home_power = vec![1.0, 0.0];
-    let s = schedule::solve(&cell, &inp, None, &opts()).expect("solve");
+    let s = schedule::solve(&cell, &inp, None, &sched(&opts())).expect("solve");
     assert!((s.min_cycle.seconds - 4.0).abs() < 1e-9);
     // One binary, at the one concave breakpoint (slope 3 then -0.5); the convex one (-7 then 3)
     // needs only the continuous order of the segments.
@@ -427,7 +433,7 @@ fn power_saving_mode_applies_only_to_long_enough_idle() {
     let mut inp = inputs(&cell);
     inp.home_power = vec![50.0, 0.0];
     inp.ops[0].hold_power_end = 40.0;
-    let s = schedule::solve(&cell, &inp, abs(9.0), &opts()).expect("solve");
+    let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
     assert!(s.check.ok(), "{:?}", s.check.violations);
     // Minimum cycle: x (6) then b (1) or y (3) after x: max(6 + 1, 6 + 3) = 9.
     assert!((s.min_cycle.seconds - 9.0).abs() < 1e-9);
@@ -451,7 +457,7 @@ fn bound_below_minimum_says_so_and_names_the_binding_zone() {
     b.task(r2, "t", vec![("b", poly(9.0, 0.0, 3.0, 15.0), vec![z])]);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let err = schedule::solve(&cell, &inp, abs(4.0), &opts()).unwrap_err();
+    let err = schedule::solve(&cell, &inp, abs(4.0), &sched(&opts())).unwrap_err();
     match &err {
         ScheduleError::BelowMinimum {
             bound,
@@ -489,7 +495,7 @@ fn bound_below_a_precedence_chain_names_the_chain() {
     b.after(Node::Op(OpId(1)), Node::Op(OpId(0)), 1.0);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let err = schedule::solve(&cell, &inp, abs(5.5), &opts()).unwrap_err();
+    let err = schedule::solve(&cell, &inp, abs(5.5), &sched(&opts())).unwrap_err();
     let ScheduleError::BelowMinimum {
         minimum, binding, ..
     } = &err
@@ -521,7 +527,7 @@ fn relative_bound_below_100_percent_is_infeasible_with_the_minimum() {
         ratio: 0.9,
         span: Span::default(),
     });
-    let err = schedule::solve(&cell, &inp, bound, &opts()).unwrap_err();
+    let err = schedule::solve(&cell, &inp, bound, &sched(&opts())).unwrap_err();
     assert!(
         matches!(err, ScheduleError::BelowMinimum { minimum, .. } if (minimum - 2.0).abs() < 1e-9)
     );
@@ -577,11 +583,11 @@ fn sweep_energy_never_increases_with_the_bound_when_holding_power_is_zero() {
     let cell = generated(3, 2, 2, 2, 7);
     let inp = inputs(&cell);
     assert!(inp.home_power.iter().all(|&p| p == 0.0));
-    let mc = schedule::min_cycle(&cell, &inp, &opts()).expect("min cycle");
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
     let mut last = f64::INFINITY;
     for k in 0..8 {
         let bound = mc.seconds * (1.0 + 0.05 * k as f64);
-        let s = schedule::solve_at(&cell, &inp, bound, &mc, &opts()).expect("solve");
+        let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
         assert!(s.check.ok(), "{:?}", s.check.violations);
         // The MILP objective is exact for its PWL, so monotone up to the solver's gap.
         assert!(
@@ -616,7 +622,7 @@ fn lp_file_read_back_by_highs_gives_the_same_optimum() {
     let inp = inputs(&cell);
     let c =
         schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 25.0 }).expect("compile");
-    let ours = c.problem.solve(&opts());
+    let ours = c.problem.solve(&opts()).expect("options");
     assert_eq!(ours.status, SolveStatus::Optimal);
     let dir = std::env::temp_dir().join(format!("cellc-lp-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -656,21 +662,21 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
     let mc = schedule::min_cycle(
         &cell,
         &inp,
-        &SolveOptions {
+        &sched(&SolveOptions {
             time_limit: Some(5.0),
             ..opts()
-        },
+        }),
     )
     .expect("min cycle");
-    match schedule::solve_at(&cell, &inp, 1.2 * mc.seconds, &mc, &o) {
+    match schedule::solve_at(&cell, &inp, 1.2 * mc.seconds, &mc, &sched(&o)) {
         Ok(s) => {
             assert!(s.check.ok(), "{:?}", s.check.violations);
             assert!(s.best_bound <= s.objective + 1e-6);
-            if s.status == SolveStatus::TimeLimit {
+            if s.status == SolveStatus::Stopped(Limit::Time) {
                 assert!(s.gap >= 0.0);
             }
         }
-        Err(ScheduleError::NoSolutionInTime { .. }) => {}
+        Err(ScheduleError::NoSolution { .. }) => {}
         Err(e) => panic!("{e:?}"),
     }
 }
@@ -790,13 +796,15 @@ fn lns_never_worsens_its_start_and_stays_feasible() {
         gap: 1e-6,
         ..opts()
     };
-    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
     let bound = 1.1 * mc.seconds;
     let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
     assert!(!c.disjunctions.is_empty());
     let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
     let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
-    let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default()).expect("lns");
+    let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default(), None)
+        .expect("options")
+        .expect("lns");
     assert!(
         l.objective <= l.initial + 1e-9,
         "{} > {}",
@@ -812,7 +820,7 @@ fn lns_never_worsens_its_start_and_stays_feasible() {
     let rep = schedule::check(&cell, &inp, bound, &start, &dur, l.values[c.cycle.0], 1e-6);
     assert!(rep.ok(), "{:?}", rep.violations);
     // Never below the proven optimum of the whole MILP.
-    let opt = c.problem.solve(&o);
+    let opt = c.problem.solve(&o).expect("options");
     assert_eq!(opt.status, SolveStatus::Optimal);
     assert!(
         l.objective >= opt.objective * (1.0 - 1e-5),
@@ -821,7 +829,7 @@ fn lns_never_worsens_its_start_and_stays_feasible() {
         opt.objective
     );
     // The pipeline's result from the LNS start is no worse than the LNS's.
-    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
     assert!(s.check.ok(), "{:?}", s.check.violations);
     assert!(s.objective <= l.initial + 1e-6);
 }
@@ -843,7 +851,7 @@ fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
         gap: 5e-2,
         ..opts()
     };
-    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
     let bound = 1.1 * mc.seconds;
     let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
     let n = c.disjunctions.len();
@@ -857,9 +865,11 @@ fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
         passes: 0,
         ..Default::default()
     };
-    let first = schedule::lns::improve(&cell, &c, &warm, &o, &none).expect("start completes");
+    let first = schedule::lns::improve(&cell, &c, &warm, &o, &none, None)
+        .expect("options")
+        .expect("start completes");
     assert_eq!(first.solves, 1);
-    let s = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
     assert!(s.check.ok(), "{:?}", s.check.violations);
     assert!(
         s.objective <= first.objective + 1e-6,
@@ -869,7 +879,7 @@ fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
     );
     assert!(s.best_bound <= s.objective + 1e-6);
     // Deterministic: the same cell gives the same schedule.
-    let again = schedule::solve_at(&cell, &inp, bound, &mc, &o).expect("solve");
+    let again = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
     assert_eq!(s.objective.to_bits(), again.objective.to_bits());
 }
 
@@ -913,14 +923,15 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
     ] {
         for cell in [generate::line(shape, seed), generate::cell(shape, seed)] {
             let inp = inputs(&cell);
-            let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+            let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
             let bound = 1.1 * mc.seconds;
             let goal = schedule::Goal::Energy { bound };
             let mut c = schedule::compile(&cell, &inp, goal).expect("compile");
-            let opt = c.problem.solve(&o);
+            let opt = c.problem.solve(&o).expect("options");
             assert_eq!(opt.status, SolveStatus::Optimal);
             let rows = c.problem.rows.len();
-            let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+            let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000)
+                .expect("options");
             assert!(k >= 1, "{}: no pair shares a zone", cell.name);
             assert_eq!(c.problem.rows.len(), rows + k);
             let zone_users = (0..cell.robots.len())
@@ -951,7 +962,7 @@ fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
                 "{}: {row} by {viol}",
                 cell.name
             );
-            let again = c.problem.solve(&o);
+            let again = c.problem.solve(&o).expect("options");
             assert!(
                 (again.objective - opt.objective).abs() < 1e-6 * opt.objective,
                 "{}: {} vs {}",
@@ -981,11 +992,12 @@ fn pair_bound_of_a_two_robot_cell_is_its_optimum() {
         gap: 1e-9,
         ..opts()
     };
-    let mc = schedule::min_cycle(&cell, &inp, &o).expect("min cycle");
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
     let bound = 1.2 * mc.seconds;
     let mut c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
-    let opt = c.problem.solve(&o);
-    let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000);
+    let opt = c.problem.solve(&o).expect("options");
+    let k =
+        schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000).expect("options");
     assert_eq!(k, 1);
     // The row holds with equality at the optimum: its right-hand side is the optimum less
     // the constant part of the objective.
@@ -996,4 +1008,72 @@ fn pair_bound_of_a_two_robot_cell_is_its_optimum() {
         "{lhs} vs {}",
         row.rhs
     );
+}
+
+#[test]
+fn a_rejected_highs_option_is_an_error_naming_it() {
+    use cellc::milp::{HighsOption, SolveError};
+    let cell = generated(2, 2, 2, 1, 5);
+    let inp = inputs(&cell);
+    let c =
+        schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 25.0 }).expect("compile");
+    for (name, value) in [
+        ("no_such_option", "1"),
+        ("mip_rel_gap", "abc"),
+        ("threads", "1.5"),
+    ] {
+        let o = SolveOptions {
+            highs: vec![HighsOption {
+                name: name.into(),
+                value: value.into(),
+            }],
+            ..opts()
+        };
+        let expected = SolveError::Option {
+            name: name.into(),
+            value: value.into(),
+        };
+        assert_eq!(o.check(), Err(expected.clone()));
+        assert_eq!(c.problem.solve(&o), Err(expected.clone()));
+        assert_eq!(
+            schedule::solve(&cell, &inp, abs(25.0), &sched(&o)).unwrap_err(),
+            ScheduleError::Solver(expected)
+        );
+    }
+    let ok = SolveOptions {
+        highs: vec![HighsOption {
+            name: "mip_heuristic_effort".into(),
+            value: "0.2".into(),
+        }],
+        ..opts()
+    };
+    assert_eq!(ok.check(), Ok(()));
+    assert_eq!(
+        c.problem.solve(&ok).expect("options").status,
+        SolveStatus::Optimal
+    );
+}
+
+#[test]
+fn a_node_limit_is_reported_as_a_node_limit_not_a_time_limit() {
+    let cell = generated(6, 3, 3, 4, 11);
+    let inp = inputs(&cell);
+    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
+    let goal = schedule::Goal::Energy {
+        bound: 1.2 * mc.seconds,
+    };
+    let c = schedule::compile(&cell, &inp, goal).expect("compile");
+    let sol = c
+        .problem
+        .solve_limited(&opts(), &[], Some(1))
+        .expect("options");
+    assert!(
+        matches!(
+            sol.status,
+            SolveStatus::Stopped(Limit::Nodes) | SolveStatus::StoppedNoSolution(Limit::Nodes)
+        ),
+        "{:?}",
+        sol.status
+    );
+    assert_eq!(sol.status.has_solution(), !sol.values.is_empty());
 }

@@ -408,3 +408,35 @@ fn solve_out_writes_a_trajectory_per_motion_at_its_scheduled_duration() {
     assert!(motions > 0);
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn a_highs_option_the_solver_rejects_is_an_error_naming_it() {
+    for (var, value, named) in [
+        ("CELLC_HIGHS_OPTS", "no_such_option=1", "no_such_option"),
+        ("CELLC_HIGHS_OPTS", "mip_rel_gap=abc", "mip_rel_gap"),
+        ("CELLC_HIGHS_OPTS", "presolve", "presolve"),
+        ("CELLC_LNS", "3,x", "CELLC_LNS"),
+    ] {
+        let out = cellc()
+            .args(["solve"])
+            .arg(cell("press-given.cell"))
+            .env(var, value)
+            .output()
+            .expect("run cellc");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{var}={value}: {err}");
+        assert!(err.contains(named), "{var}={value}: {err}");
+    }
+    // Accepted options change nothing here but are applied.
+    let out = cellc()
+        .args(["solve", "--json"])
+        .arg(cell("press-given.cell"))
+        .env(
+            "CELLC_HIGHS_OPTS",
+            "mip_heuristic_effort=0.1; mip_pool_soft_limit = 50",
+        )
+        .env("CELLC_LNS", "0")
+        .output()
+        .expect("run cellc");
+    assert_eq!(json(&out)["solver"]["status"], "optimal");
+}

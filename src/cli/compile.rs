@@ -52,7 +52,7 @@ pub fn run(args: &Args) -> CmdResult {
         let seconds = match bound {
             Some(CycleBound::Absolute { seconds, .. }) => seconds,
             _ => {
-                let mc = schedule::min_cycle(&cell, &inp, &args.solver.options(&cell))
+                let mc = schedule::min_cycle(&cell, &inp, &args.solver.options(&cell)?)
                     .map_err(|e| sched_err(&cell, &e))?;
                 schedule::compile::bound_seconds(bound, mc.seconds)
             }

@@ -9,10 +9,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::{CliError, CmdResult};
-use crate::milp::SolveOptions;
+use crate::milp::{HighsOption, SolveError, SolveOptions};
 use crate::model::{Cell, CycleBound, OperationKind, Scaling};
 use crate::report::{gantt, json, write_atomic};
-use crate::schedule::{self, Inputs, MotionCurves, Schedule, ScheduleError};
+use crate::schedule::{self, Inputs, MotionCurves, Schedule, ScheduleError, ScheduleOptions};
 use crate::span::Span;
 
 /// Scaling strategy on the command line.
@@ -54,16 +54,85 @@ pub struct SolverArgs {
 }
 
 impl SolverArgs {
-    /// The limits: the cell's settings, overridden by the command line.
-    pub fn options(&self, cell: &Cell) -> SolveOptions {
+    /// The scheduler's options: the cell's `solver` settings, overridden by the command line,
+    /// with the tuning variables of the environment ([`tuning`]); every HiGHS option checked.
+    pub fn options(&self, cell: &Cell) -> Result<ScheduleOptions, CliError> {
         let s = cell.settings.solver;
-        SolveOptions {
+        let mut opts = ScheduleOptions::from(SolveOptions {
             time_limit: self.time_limit.or(s.time_limit),
             gap: self.gap.unwrap_or(s.gap),
             threads: self.threads.or(s.threads),
             seed: self.seed.unwrap_or(s.seed),
+            ..SolveOptions::default()
+        });
+        tuning(&mut opts, |k| std::env::var_os(k))?;
+        opts.solver.check().map_err(|e| {
+            let SolveError::Option { name, .. } = &e;
+            if opts.solver.highs.iter().any(|o| &o.name == name) {
+                CliError::Usage(format!("{e} (in CELLC_HIGHS_OPTS)"))
+            } else {
+                CliError::Usage(e.to_string())
+            }
+        })?;
+        Ok(opts)
+    }
+}
+
+/// Applies the tuning variables of the environment (`var` reads one) to `opts`; the library
+/// reads none itself. `CELLC_HIGHS_LOG` (set: HiGHS's log and one line per sub-solve),
+/// `CELLC_HIGHS_OPTS="name=value;..."` (further HiGHS options), `CELLC_NO_PAIRS` (set: no pair
+/// bounds), `CELLC_LNS="passes[,nodes[,total_nodes]]"` (the LNS limits; `0`: off). A malformed
+/// value is a usage error.
+pub fn tuning(
+    opts: &mut ScheduleOptions,
+    var: impl Fn(&str) -> Option<std::ffi::OsString>,
+) -> Result<(), CliError> {
+    let text = |k: &str| -> Result<Option<String>, CliError> {
+        var(k)
+            .map(|v| {
+                v.into_string()
+                    .map_err(|_| CliError::Usage(format!("{k} is not valid UTF-8")))
+            })
+            .transpose()
+    };
+    opts.solver.log = var("CELLC_HIGHS_LOG").is_some();
+    opts.pair_bounds = var("CELLC_NO_PAIRS").is_none();
+    if let Some(list) = text("CELLC_HIGHS_OPTS")? {
+        for item in list.split(';').map(str::trim).filter(|i| !i.is_empty()) {
+            let Some((name, value)) = item.split_once('=').filter(|(n, _)| !n.trim().is_empty())
+            else {
+                return Err(CliError::Usage(format!(
+                    "CELLC_HIGHS_OPTS: `{item}` is not `name=value`"
+                )));
+            };
+            opts.solver.highs.push(HighsOption {
+                name: name.trim().to_string(),
+                value: value.trim().to_string(),
+            });
         }
     }
+    if let Some(lns) = text("CELLC_LNS")? {
+        let bad = || {
+            CliError::Usage(format!(
+                "CELLC_LNS: `{lns}` is not `passes[,nodes[,total_nodes]]` (whole numbers)"
+            ))
+        };
+        let parts: Vec<u64> = lns
+            .split(',')
+            .map(|x| x.trim().parse::<u64>().map_err(|_| bad()))
+            .collect::<Result<_, _>>()?;
+        let [passes, rest @ ..] = parts.as_slice() else {
+            return Err(bad());
+        };
+        opts.lns.passes = usize::try_from(*passes).map_err(|_| bad())?;
+        match rest {
+            [] => {}
+            [nodes] => opts.lns.nodes = *nodes,
+            [nodes, total] => (opts.lns.nodes, opts.lns.total_nodes) = (*nodes, *total),
+            _ => return Err(bad()),
+        }
+    }
+    Ok(())
 }
 
 /// Arguments of `cellc solve`.
@@ -369,7 +438,7 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
         Some(t) => Some(parse_cycle(t)?),
         None => cell.settings.cycle,
     };
-    let opts = args.solver.options(&cell);
+    let opts = args.solver.options(&cell)?;
     let curves = motion_curves(&cell)?;
     let inp = inputs(&cell, &curves, scaling)?;
     let mc = schedule::min_cycle(&cell, &inp, &opts).map_err(|e| sched_err(&cell, &e))?;

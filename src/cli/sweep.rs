@@ -78,7 +78,7 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
         return Err(CliError::Usage("--to must not be below --from".into()));
     }
     let cell = super::load_cell(&args.file)?;
-    let opts = args.solver.options(&cell);
+    let opts = args.solver.options(&cell)?;
     let curves = motion_curves(&cell)?;
     let inps = SCALINGS
         .iter()

@@ -17,7 +17,7 @@ use crate::span::Span;
 
 mod solve;
 
-pub use solve::{MilpSolution, SolveOptions, SolveStatus};
+pub use solve::{HighsOption, Limit, MilpSolution, SolveError, SolveOptions, SolveStatus};
 
 /// Index of a column in [`Problem::columns`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

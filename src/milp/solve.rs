@@ -1,12 +1,17 @@
-//! The HiGHS back end: a [`Problem`] in, a [`MilpSolution`] out.
+//! The HiGHS back end: a [`Problem`] and its [`SolveOptions`] in, a [`MilpSolution`] out.
 //!
-//! Options map to HiGHS options `time_limit`, `mip_rel_gap`, `threads` and `random_seed`
-//! (`presolve` is off, and `mip_heuristic_run_rins` below 200 free integer columns; `CELLC_HIGHS_OPTS="name=value;…"` sets further options for tuning); the
+//! Options map to HiGHS options `time_limit`, `mip_rel_gap`, `threads`, `random_seed` and
+//! `output_flag`/`log_to_console` ([`SolveOptions::log`]); `presolve` is off, and
+//! `mip_heuristic_run_rins` below 200 free integer columns; [`SolveOptions::highs`] sets further
+//! options by name, after these. An option HiGHS rejects is a [`SolveError`] that names it. The
 //! best bound is HiGHS's info value `mip_dual_bound` (read with `double_info_value`, which the
 //! `highs` crate exposes), the gap its `mip_gap`. HiGHS with a fixed seed and thread count is
 //! deterministic, so the same problem gives the same solution.
 
-use highs::{HighsModelStatus, RowProblem, Sense as HSense};
+use std::ffi::CString;
+use std::fmt::Display;
+
+use highs::{HighsModelStatus, HighsOptionValue, Model, RowProblem, Sense as HSense};
 
 use super::{Problem, Sense, VarKind};
 
@@ -14,8 +19,9 @@ use super::{Problem, Sense, VarKind};
 /// heuristic.
 const RINS_MIN_INTEGER: usize = 200;
 
-/// Limits for one solve.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Options for one solve. The library never reads the environment: the command line builds
+/// these (see `docs/scheduling.md`).
+#[derive(Debug, Clone, PartialEq)]
 pub struct SolveOptions {
     /// Wall-clock limit, s.
     pub time_limit: Option<f64>,
@@ -25,6 +31,10 @@ pub struct SolveOptions {
     pub threads: Option<usize>,
     /// Random seed.
     pub seed: u32,
+    /// Show HiGHS's own log on stdout (and the scheduler's one line per sub-solve on stderr).
+    pub log: bool,
+    /// Further HiGHS options, set after cellc's own (so they may override them).
+    pub highs: Vec<HighsOption>,
 }
 
 impl Default for SolveOptions {
@@ -34,6 +44,63 @@ impl Default for SolveOptions {
             gap: 1e-4,
             threads: Some(1),
             seed: 0,
+            log: false,
+            highs: Vec::new(),
+        }
+    }
+}
+
+/// One HiGHS option by name, its value as text: HiGHS parses it by the option's type (bool,
+/// integer, float or string), as it reads an options file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct HighsOption {
+    /// HiGHS's name of the option (`mip_heuristic_effort`).
+    pub name: String,
+    /// Its value (`0.3`, `true`, `off`).
+    pub value: String,
+}
+
+/// Why HiGHS was not run.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SolveError {
+    /// HiGHS rejected an option: an unknown name, or a value of the wrong type or range.
+    #[error("HiGHS rejected option `{name}` = `{value}`")]
+    Option {
+        /// The option's name.
+        name: String,
+        /// The value it was given.
+        value: String,
+    },
+}
+
+/// What stopped HiGHS before it proved a solution optimal, as far as its model status tells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// The wall-clock limit (`time_limit`).
+    Time,
+    /// HiGHS's solution limit: the node limit (`mip_max_nodes`), or the leaf or
+    /// improving-solution limits that share its status.
+    Nodes,
+    /// The simplex or interior-point iteration limit.
+    Iterations,
+    /// HiGHS ran out of memory.
+    Memory,
+    /// Interrupted through HiGHS's callback.
+    Interrupt,
+    /// An objective bound or target given as a HiGHS option was reached.
+    Objective,
+}
+
+impl Limit {
+    /// Lower-case name used in reports and JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Limit::Time => "time_limit",
+            Limit::Nodes => "node_limit",
+            Limit::Iterations => "iteration_limit",
+            Limit::Memory => "memory_limit",
+            Limit::Interrupt => "interrupted",
+            Limit::Objective => "objective_limit",
         }
     }
 }
@@ -43,10 +110,10 @@ impl Default for SolveOptions {
 pub enum SolveStatus {
     /// Proven optimal (within the relative gap).
     Optimal,
-    /// Stopped by the time limit with a feasible solution.
-    TimeLimit,
-    /// Stopped by the time limit without any feasible solution.
-    TimeLimitNoSolution,
+    /// Stopped by a limit with a feasible solution.
+    Stopped(Limit),
+    /// Stopped by a limit without any feasible solution.
+    StoppedNoSolution(Limit),
     /// No solution exists.
     Infeasible,
     /// The objective is unbounded below (or the problem infeasible).
@@ -56,12 +123,21 @@ pub enum SolveStatus {
 }
 
 impl SolveStatus {
-    /// Lower-case name used in reports and JSON.
+    /// Lower-case name used in reports and JSON: `optimal`, the limit's name (`time_limit`,
+    /// `node_limit`, ...), the limit's name with `_no_solution`, `infeasible`, `unbounded`,
+    /// `error`.
     pub fn as_str(self) -> &'static str {
         match self {
             SolveStatus::Optimal => "optimal",
-            SolveStatus::TimeLimit => "time_limit",
-            SolveStatus::TimeLimitNoSolution => "time_limit_no_solution",
+            SolveStatus::Stopped(l) => l.as_str(),
+            SolveStatus::StoppedNoSolution(l) => match l {
+                Limit::Time => "time_limit_no_solution",
+                Limit::Nodes => "node_limit_no_solution",
+                Limit::Iterations => "iteration_limit_no_solution",
+                Limit::Memory => "memory_limit_no_solution",
+                Limit::Interrupt => "interrupted_no_solution",
+                Limit::Objective => "objective_limit_no_solution",
+            },
             SolveStatus::Infeasible => "infeasible",
             SolveStatus::Unbounded => "unbounded",
             SolveStatus::Error => "error",
@@ -70,8 +146,106 @@ impl SolveStatus {
 
     /// True when [`MilpSolution::values`] holds a feasible point.
     pub fn has_solution(self) -> bool {
-        matches!(self, SolveStatus::Optimal | SolveStatus::TimeLimit)
+        matches!(self, SolveStatus::Optimal | SolveStatus::Stopped(_))
     }
+
+    /// The status from HiGHS's model status and whether it holds a primal solution.
+    fn from_highs(status: HighsModelStatus, has_primal: bool) -> Self {
+        let limit = match status {
+            HighsModelStatus::Optimal => return SolveStatus::Optimal,
+            HighsModelStatus::Infeasible => return SolveStatus::Infeasible,
+            HighsModelStatus::Unbounded | HighsModelStatus::UnboundedOrInfeasible => {
+                return SolveStatus::Unbounded;
+            }
+            HighsModelStatus::ReachedTimeLimit => Limit::Time,
+            HighsModelStatus::ReachedSolutionLimit => Limit::Nodes,
+            HighsModelStatus::ReachedIterationLimit => Limit::Iterations,
+            HighsModelStatus::ReachedMemoryLimit => Limit::Memory,
+            HighsModelStatus::ReachedInterrupt => Limit::Interrupt,
+            HighsModelStatus::ObjectiveBound | HighsModelStatus::ObjectiveTarget => {
+                Limit::Objective
+            }
+            _ => return SolveStatus::Error,
+        };
+        if has_primal {
+            SolveStatus::Stopped(limit)
+        } else {
+            SolveStatus::StoppedNoSolution(limit)
+        }
+    }
+}
+
+impl SolveOptions {
+    /// Checks every option against HiGHS (on an empty model), so that a rejected one is found
+    /// before any work is done.
+    pub fn check(&self) -> Result<(), SolveError> {
+        let Ok(mut model) = RowProblem::default().try_optimise(HSense::Minimise) else {
+            return Ok(());
+        };
+        self.apply(&mut model, 0, None)
+    }
+
+    /// Sets the options on `model`: a MILP of `free_integer` free integer columns, stopped
+    /// after `max_nodes` nodes.
+    fn apply(
+        &self,
+        model: &mut Model,
+        free_integer: usize,
+        max_nodes: Option<u64>,
+    ) -> Result<(), SolveError> {
+        model.make_quiet();
+        set(model, "output_flag", self.log)?;
+        set(model, "log_to_console", self.log)?;
+        if let Some(tl) = self.time_limit {
+            set(model, "time_limit", tl)?;
+        }
+        set(model, "mip_rel_gap", self.gap)?;
+        if let Some(nodes) = max_nodes {
+            set(
+                model,
+                "mip_max_nodes",
+                i32::try_from(nodes).unwrap_or(i32::MAX),
+            )?;
+        }
+        if let Some(th) = self.threads {
+            set(model, "threads", i32::try_from(th.max(1)).unwrap_or(1))?;
+        }
+        set(model, "random_seed", i32::try_from(self.seed).unwrap_or(0))?;
+        // HiGHS's presolve off: on the schedule MILPs it costs more than it saves (case study
+        // 2.35 s -> 1.01 s CPU). RINS off on small MILPs, where its sub-MIP costs as much as
+        // the whole search (case study 1.01 s -> 0.57 s); on large ones (the 10-robot cell,
+        // 310 binaries) its incumbents are worth it. Fixed binaries (the sub-MILPs of
+        // `schedule::lns`) do not count. Figures in docs/performance.md.
+        set(model, "presolve", "off")?;
+        if free_integer < RINS_MIN_INTEGER {
+            set(model, "mip_heuristic_run_rins", false)?;
+        }
+        for o in &self.highs {
+            let rejected = || SolveError::Option {
+                name: o.name.clone(),
+                value: o.value.clone(),
+            };
+            let value = CString::new(o.value.as_str()).map_err(|_| rejected())?;
+            model
+                .try_set_option(o.name.as_str(), value.as_c_str())
+                .map_err(|_| rejected())?;
+        }
+        Ok(())
+    }
+}
+
+/// Sets one HiGHS option; a rejection is an error naming it.
+fn set<V: HighsOptionValue + Display + Copy>(
+    model: &mut Model,
+    name: &str,
+    value: V,
+) -> Result<(), SolveError> {
+    model
+        .try_set_option(name, value)
+        .map_err(|_| SolveError::Option {
+            name: name.to_string(),
+            value: value.to_string(),
+        })
 }
 
 /// The result of a solve.
@@ -95,27 +269,96 @@ pub struct MilpSolution {
 
 impl Problem {
     /// Solves the problem with HiGHS.
-    pub fn solve(&self, opts: &SolveOptions) -> MilpSolution {
+    pub fn solve(&self, opts: &SolveOptions) -> Result<MilpSolution, SolveError> {
         self.solve_from(opts, &[])
     }
 
     /// Solves the problem with HiGHS, starting from a (partial) solution: HiGHS fixes the given
     /// integer columns, completes the rest and, if feasible, takes it as its first incumbent.
-    pub fn solve_from(&self, opts: &SolveOptions, start: &[(super::ColId, f64)]) -> MilpSolution {
+    pub fn solve_from(
+        &self,
+        opts: &SolveOptions,
+        start: &[(super::ColId, f64)],
+    ) -> Result<MilpSolution, SolveError> {
         self.solve_limited(opts, start, None)
     }
 
     /// [`Problem::solve_from`] stopping after `max_nodes` branch-and-bound nodes (HiGHS's
     /// `mip_max_nodes`; `None`: no limit). A node limit, unlike a time limit, keeps the result
     /// independent of the machine's load. Stopped by it, the status is
-    /// [`SolveStatus::TimeLimit`] (a solution) or [`SolveStatus::TimeLimitNoSolution`].
+    /// `Stopped(Limit::Nodes)` (a solution) or `StoppedNoSolution(Limit::Nodes)`.
     pub fn solve_limited(
         &self,
         opts: &SolveOptions,
         start: &[(super::ColId, f64)],
         max_nodes: Option<u64>,
-    ) -> MilpSolution {
+    ) -> Result<MilpSolution, SolveError> {
         let t = std::time::Instant::now();
+        let fail = |status| MilpSolution {
+            status,
+            objective: f64::NAN,
+            bound: f64::NAN,
+            gap: f64::INFINITY,
+            values: Vec::new(),
+            seconds: t.elapsed().as_secs_f64(),
+            nodes: 0,
+        };
+        let Ok(mut model) = self.to_highs().try_optimise(HSense::Minimise) else {
+            return Ok(fail(SolveStatus::Error));
+        };
+        let free_integer = self
+            .columns
+            .iter()
+            .filter(|c| c.kind != VarKind::Continuous && c.lower < c.upper)
+            .count();
+        opts.apply(&mut model, free_integer, max_nodes)?;
+        self.set_start(&mut model, start);
+        let Ok(mut solved) = model.try_solve() else {
+            return Ok(fail(SolveStatus::Error));
+        };
+        let has_primal = solved
+            .int_info_value(c"primal_solution_status")
+            .map(|v| v == 2)
+            .unwrap_or(false);
+        let status = SolveStatus::from_highs(solved.status(), has_primal);
+        if !status.has_solution() {
+            return Ok(fail(status));
+        }
+        let mut nodes: i64 = 0;
+        // SAFETY: the pointer is HiGHS's own; `nodes` is a valid int64 out-parameter.
+        unsafe {
+            highs_sys::Highs_getInt64InfoValue(
+                solved.as_mut_ptr(),
+                c"mip_node_count".as_ptr(),
+                &mut nodes,
+            );
+        }
+        let mut values = solved.get_solution().columns().to_vec();
+        values.truncate(self.columns.len());
+        let objective = self.objective_at(&values);
+        let integer = self.num_integer() > 0;
+        let (bound, gap) = if integer {
+            let b = solved
+                .double_info_value(c"mip_dual_bound")
+                .unwrap_or(f64::NAN);
+            let g = solved.double_info_value(c"mip_gap").unwrap_or(f64::NAN);
+            (b, g)
+        } else {
+            (objective, 0.0)
+        };
+        Ok(MilpSolution {
+            status,
+            objective,
+            bound,
+            gap: if gap.is_finite() { gap.max(0.0) } else { gap },
+            values,
+            seconds: t.elapsed().as_secs_f64(),
+            nodes: u64::try_from(nodes).unwrap_or(0),
+        })
+    }
+
+    /// The problem as the `highs` crate's row-wise problem.
+    fn to_highs(&self) -> RowProblem {
         let mut pb = RowProblem::default();
         let mut cost = vec![0.0; self.columns.len()];
         for &(c, a) in &self.objective {
@@ -149,148 +392,29 @@ impl Problem {
                 Sense::Eq => pb.add_row(row.rhs..=row.rhs, terms),
             }
         }
-        let fail = |status| MilpSolution {
-            status,
-            objective: f64::NAN,
-            bound: f64::NAN,
-            gap: f64::INFINITY,
-            values: Vec::new(),
-            seconds: t.elapsed().as_secs_f64(),
-            nodes: 0,
-        };
-        let Ok(mut model) = pb.try_optimise(HSense::Minimise) else {
-            return fail(SolveStatus::Error);
-        };
-        model.make_quiet();
-        // CELLC_HIGHS_LOG=1 shows HiGHS's own log on stdout (for tuning; off by default).
-        let log = std::env::var_os("CELLC_HIGHS_LOG").is_some();
-        let _ = model.try_set_option("output_flag", log);
-        let _ = model.try_set_option("log_to_console", log);
-        if let Some(tl) = opts.time_limit {
-            let _ = model.try_set_option("time_limit", tl);
+        pb
+    }
+
+    /// Gives HiGHS a (partial) start.
+    fn set_start(&self, model: &mut Model, start: &[(super::ColId, f64)]) {
+        if start.is_empty() {
+            return;
         }
-        let _ = model.try_set_option("mip_rel_gap", opts.gap);
-        if let Some(nodes) = max_nodes {
-            let _ = model.try_set_option("mip_max_nodes", i32::try_from(nodes).unwrap_or(i32::MAX));
-        }
-        if let Some(th) = opts.threads {
-            let _ = model.try_set_option("threads", i32::try_from(th.max(1)).unwrap_or(1));
-        }
-        let _ = model.try_set_option("random_seed", i32::try_from(opts.seed).unwrap_or(0));
-        // HiGHS's presolve off: on the schedule MILPs it costs more than it saves (case study
-        // 2.35 s -> 1.01 s CPU). RINS off on small MILPs, where its sub-MIP costs as much as
-        // the whole search (case study 1.01 s -> 0.57 s); on large ones (the 10-robot cell,
-        // 310 binaries) its incumbents are worth it. Fixed binaries (the sub-MILPs of
-        // `schedule::lns`) do not count. Figures in docs/performance.md.
-        let _ = model.try_set_option("presolve", "off");
-        let free_integer = self
-            .columns
+        let (idx, val): (Vec<highs_sys::HighsInt>, Vec<f64>) = start
             .iter()
-            .filter(|c| c.kind != VarKind::Continuous && c.lower < c.upper)
-            .count();
-        if free_integer < RINS_MIN_INTEGER {
-            let _ = model.try_set_option("mip_heuristic_run_rins", false);
-        }
-        // CELLC_HIGHS_OPTS="name=value;..." sets further HiGHS options (for tuning; none by
-        // default). Values parse as bool, integer, float, else string.
-        if let Ok(extra) = std::env::var("CELLC_HIGHS_OPTS") {
-            for kv in extra.split(';') {
-                let Some((k, v)) = kv.split_once('=') else {
-                    continue;
-                };
-                let (k, v) = (k.trim(), v.trim());
-                let _ = match v {
-                    "true" => model.try_set_option(k, true),
-                    "false" => model.try_set_option(k, false),
-                    _ => {
-                        if let Ok(i) = v.parse::<i32>() {
-                            model.try_set_option(k, i)
-                        } else if let Ok(x) = v.parse::<f64>() {
-                            model.try_set_option(k, x)
-                        } else {
-                            model.try_set_option(k, v)
-                        }
-                    }
-                };
+            .filter(|(c, v)| c.0 < self.columns.len() && v.is_finite())
+            .filter_map(|&(c, v)| highs_sys::HighsInt::try_from(c.0).ok().map(|i| (i, v)))
+            .unzip();
+        if let Ok(len) = highs_sys::HighsInt::try_from(idx.len()) {
+            // SAFETY: the pointer is HiGHS's own; both arrays hold `len` entries.
+            unsafe {
+                highs_sys::Highs_setSparseSolution(
+                    model.as_mut_ptr(),
+                    len,
+                    idx.as_ptr(),
+                    val.as_ptr(),
+                );
             }
-        }
-        if !start.is_empty() {
-            let (idx, val): (Vec<highs_sys::HighsInt>, Vec<f64>) = start
-                .iter()
-                .filter(|(c, v)| c.0 < self.columns.len() && v.is_finite())
-                .filter_map(|&(c, v)| highs_sys::HighsInt::try_from(c.0).ok().map(|i| (i, v)))
-                .unzip();
-            if let Ok(len) = highs_sys::HighsInt::try_from(idx.len()) {
-                // SAFETY: the pointer is HiGHS's own; both arrays hold `len` entries.
-                unsafe {
-                    highs_sys::Highs_setSparseSolution(
-                        model.as_mut_ptr(),
-                        len,
-                        idx.as_ptr(),
-                        val.as_ptr(),
-                    );
-                }
-            }
-        }
-        let Ok(mut solved) = model.try_solve() else {
-            return fail(SolveStatus::Error);
-        };
-        let has_primal = solved
-            .int_info_value(c"primal_solution_status")
-            .map(|v| v == 2)
-            .unwrap_or(false);
-        let status = match solved.status() {
-            HighsModelStatus::Optimal => SolveStatus::Optimal,
-            HighsModelStatus::ReachedTimeLimit
-            | HighsModelStatus::ReachedIterationLimit
-            | HighsModelStatus::ReachedSolutionLimit
-            | HighsModelStatus::ReachedInterrupt
-            | HighsModelStatus::ReachedMemoryLimit => {
-                if has_primal {
-                    SolveStatus::TimeLimit
-                } else {
-                    SolveStatus::TimeLimitNoSolution
-                }
-            }
-            HighsModelStatus::Infeasible => SolveStatus::Infeasible,
-            HighsModelStatus::Unbounded | HighsModelStatus::UnboundedOrInfeasible => {
-                SolveStatus::Unbounded
-            }
-            _ => SolveStatus::Error,
-        };
-        if !status.has_solution() {
-            return fail(status);
-        }
-        let mut nodes: i64 = 0;
-        // SAFETY: the pointer is HiGHS's own; `nodes` is a valid int64 out-parameter.
-        unsafe {
-            highs_sys::Highs_getInt64InfoValue(
-                solved.as_mut_ptr(),
-                c"mip_node_count".as_ptr(),
-                &mut nodes,
-            );
-        }
-        let mut values = solved.get_solution().columns().to_vec();
-        values.truncate(self.columns.len());
-        let objective = self.objective_at(&values);
-        let integer = self.num_integer() > 0;
-        let (bound, gap) = if integer {
-            let b = solved
-                .double_info_value(c"mip_dual_bound")
-                .unwrap_or(f64::NAN);
-            let g = solved.double_info_value(c"mip_gap").unwrap_or(f64::NAN);
-            (b, g)
-        } else {
-            (objective, 0.0)
-        };
-        MilpSolution {
-            status,
-            objective,
-            bound,
-            gap: if gap.is_finite() { gap.max(0.0) } else { gap },
-            values,
-            seconds: t.elapsed().as_secs_f64(),
-            nodes: u64::try_from(nodes).unwrap_or(0),
         }
     }
 }

@@ -20,7 +20,7 @@
 
 use std::collections::HashMap;
 
-use crate::milp::{Origin, Sense, SolveOptions};
+use crate::milp::{Origin, Sense, SolveError, SolveOptions};
 use crate::model::{Cell, Node, OpId, RobotId, TaskId, ZoneId};
 use crate::span::Span;
 
@@ -144,7 +144,7 @@ pub fn add_pair_bounds(
     bound: f64,
     opts: &SolveOptions,
     nodes: u64,
-) -> usize {
+) -> Result<usize, SolveError> {
     let nr = cell.robots.len();
     let pairs = c.sharing_pairs(cell);
     let dur_max: Vec<f64> = c.dur.iter().map(|k| c.problem.columns[k.0].upper).collect();
@@ -165,7 +165,7 @@ pub fn add_pair_bounds(
             name: format!("pair[{label}]"),
             label,
         };
-        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
+        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name)? {
             added += 1;
         }
     }
@@ -190,11 +190,11 @@ pub fn add_pair_bounds(
             name: format!("zone_bound[{}]", zone.name),
             label: zone.name.clone(),
         };
-        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name) {
+        if group_row(cell, inputs, c, bound, opts, nodes, &g, &dur_max, &by_name)? {
             added += 1;
         }
     }
-    added
+    Ok(added)
 }
 
 /// Zones used by at least this many robots get a zone bound (see [`add_pair_bounds`]).
@@ -220,21 +220,21 @@ fn group_row(
     g: &Group,
     dur_max: &[f64],
     by_name: &HashMap<String, usize>,
-) -> bool {
+) -> Result<bool, SolveError> {
     let Some((sub, sub_in)) = sub_cell_in(cell, inputs, g.robots, g.zone, dur_max) else {
-        return false;
+        return Ok(false);
     };
     let Ok(sc) = compile(&sub, &sub_in, Goal::Energy { bound }) else {
-        return false;
+        return Ok(false);
     };
-    let sol = sc.problem.solve_limited(opts, &[], Some(nodes));
+    let sol = sc.problem.solve_limited(opts, &[], Some(nodes))?;
     let lb = if sol.status == crate::milp::SolveStatus::Optimal {
         sol.bound.min(sol.objective)
     } else {
         sol.bound
     };
     if !lb.is_finite() {
-        return false;
+        return Ok(false);
     }
     // Σ terms >= LB - offset - (the cycle's coefficient × the fixed cycle).
     let mut rhs = lb - sc.problem.offset;
@@ -246,11 +246,11 @@ fn group_row(
         }
         match by_name.get(&sc.problem.columns[col.0].name) {
             Some(&k) => terms.push((crate::milp::ColId(k), coef)),
-            None => return false,
+            None => return Ok(false),
         }
     }
     if terms.is_empty() {
-        return false;
+        return Ok(false);
     }
     c.problem.add_row(
         g.name.clone(),
@@ -259,5 +259,5 @@ fn group_row(
         rhs,
         Origin::new("robot", g.label.clone(), Span::default()),
     );
-    true
+    Ok(true)
 }

@@ -20,7 +20,7 @@
 
 use std::time::Instant;
 
-use crate::milp::{ColId, Problem, SolveOptions};
+use crate::milp::{ColId, Problem, SolveError, SolveOptions, SolveStatus};
 use crate::model::{Cell, RobotId};
 
 use super::compile::{Compiled, DisjunctionKind};
@@ -36,11 +36,6 @@ pub struct LnsLimits {
     pub total_nodes: u64,
     /// Wall-clock budget, s (a guard; see the module docs).
     pub seconds: f64,
-    /// A proven lower bound on the objective: the search stops once the incumbent is within
-    /// `gap` of it (relative, as HiGHS measures its gap).
-    pub lower_bound: f64,
-    /// The relative gap at which to stop.
-    pub gap: f64,
 }
 
 impl Default for LnsLimits {
@@ -50,8 +45,6 @@ impl Default for LnsLimits {
             nodes: 200,
             total_nodes: 3000,
             seconds: f64::INFINITY,
-            lower_bound: f64::NEG_INFINITY,
-            gap: 0.0,
         }
     }
 }
@@ -158,14 +151,17 @@ fn fixed(c: &Compiled, value: &[f64], free: &[usize]) -> Problem {
 }
 
 /// Improves the start by large-neighbourhood search (see the module docs); `None` when the
-/// start does not set every order binary or its completion is not feasible.
+/// start does not set every order binary or its completion is not feasible. The search stops
+/// once the incumbent is within `opts.gap` (relative, as HiGHS measures its gap) of
+/// `lower_bound`, a proven lower bound on the objective, when one is given.
 pub fn improve(
     cell: &Cell,
     c: &Compiled,
     start: &[(ColId, f64)],
     opts: &SolveOptions,
     limits: &LnsLimits,
-) -> Option<Lns> {
+    lower_bound: Option<f64>,
+) -> Result<Option<Lns>, SolveError> {
     let t = Instant::now();
     let ncol = c.problem.columns.len();
     let mut value = vec![f64::NAN; ncol];
@@ -178,17 +174,17 @@ pub fn improve(
         .iter()
         .any(|d| value.get(d.col.0).is_none_or(|v| !v.is_finite()))
     {
-        return None;
+        return Ok(None);
     }
     let left = |t: &Instant| limits.seconds - t.elapsed().as_secs_f64();
     let sub_opts = |t: &Instant| SolveOptions {
         time_limit: Some(left(t).max(0.0)),
         gap: 1e-4,
-        ..*opts
+        ..opts.clone()
     };
-    let first = fixed(c, &value, &[]).solve_limited(&sub_opts(&t), start, Some(limits.nodes));
+    let first = fixed(c, &value, &[]).solve_limited(&sub_opts(&t), start, Some(limits.nodes))?;
     if !first.status.has_solution() {
-        return None;
+        return Ok(None);
     }
     let mut best = Lns {
         initial: first.objective,
@@ -209,12 +205,11 @@ pub fn improve(
     // Per neighbourhood, the order binaries it was last solved to optimality with: its sub-MILP
     // depends only on the fixed ones, so it is skipped while they are unchanged.
     let mut done: Vec<Option<Vec<bool>>> = vec![None; hoods.len()];
-    let log = std::env::var_os("CELLC_HIGHS_LOG").is_some();
+    let lower_bound = lower_bound.unwrap_or(f64::NEG_INFINITY);
     'passes: for _ in 0..limits.passes {
         let mut improved = false;
         for (h, free) in hoods.iter().enumerate() {
-            let close =
-                best.objective - limits.lower_bound <= limits.gap * best.objective.abs().max(1e-9);
+            let close = best.objective - lower_bound <= opts.gap * best.objective.abs().max(1e-9);
             if left(&t) <= 0.0 || best.nodes >= limits.total_nodes || close {
                 break 'passes;
             }
@@ -234,10 +229,10 @@ pub fn improve(
                 &sub_opts(&t),
                 &full,
                 Some(limits.nodes),
-            );
+            )?;
             best.solves += 1;
             best.nodes += sol.nodes;
-            if log {
+            if opts.log {
                 eprintln!(
                     "lns: neighbourhood {h} ({} free): {:?} {} J, {} nodes, {:.2} s",
                     free.len(),
@@ -247,7 +242,7 @@ pub fn improve(
                     sol.seconds
                 );
             }
-            if sol.status == crate::milp::SolveStatus::Optimal {
+            if sol.status == SolveStatus::Optimal {
                 done[h] = Some(now);
             }
             if sol.status.has_solution()
@@ -264,5 +259,5 @@ pub fn improve(
         }
     }
     best.seconds = t.elapsed().as_secs_f64();
-    Some(best)
+    Ok(Some(best))
 }

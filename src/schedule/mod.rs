@@ -25,9 +25,10 @@ pub mod solve;
 pub use check::{CheckReport, EnergyBreakdown, check};
 pub use compile::{Compiled, Goal, compile};
 pub use input::{Inputs, MotionCurves, OpEnergy, OpInput};
-pub use solve::{MinCycle, OpResult, Schedule, min_cycle, solve, solve_at};
+pub use solve::{MinCycle, OpResult, Schedule, ScheduleOptions, min_cycle, solve, solve_at};
 
 use crate::diagnostic::Diagnostic;
+use crate::milp::{Limit, SolveError};
 use crate::model::{Cell, OpId, RobotId, ZoneId};
 use crate::span::Span;
 use compile::DisjunctionKind;
@@ -123,11 +124,21 @@ pub enum ScheduleError {
         /// The solver's status.
         status: &'static str,
     },
-    /// The solver stopped (time limit) before finding any schedule.
-    NoSolutionInTime {
-        /// The time limit, s.
-        seconds: f64,
+    /// The solver stopped at a limit before finding any schedule.
+    NoSolution {
+        /// What stopped it.
+        limit: Limit,
+        /// The time limit, s, if there was one.
+        time_limit: Option<f64>,
     },
+    /// HiGHS was not run: an option was rejected.
+    Solver(SolveError),
+}
+
+impl From<SolveError> for ScheduleError {
+    fn from(e: SolveError) -> Self {
+        ScheduleError::Solver(e)
+    }
 }
 
 fn s3(x: f64) -> String {
@@ -293,14 +304,27 @@ impl ScheduleError {
                 cell.settings.span,
             )
             .with_note("precedences may force two tasks of one robot to interleave"),
-            ScheduleError::NoSolutionInTime { seconds } => Diagnostic::error(
-                format!(
-                    "the solver found no schedule within its time limit of {}",
-                    s3(*seconds)
-                ),
-                cell.settings.span,
-            )
-            .with_hint("raise the time limit (`--time-limit`)"),
+            ScheduleError::NoSolution { limit, time_limit } => {
+                let within = match (limit, time_limit) {
+                    (Limit::Time, Some(t)) => format!("within its time limit of {}", s3(*t)),
+                    (Limit::Time, None) => "within its time limit".to_string(),
+                    (Limit::Nodes, _) => "within its node limit".to_string(),
+                    (Limit::Iterations, _) => "within its iteration limit".to_string(),
+                    (Limit::Memory, _) => "before it ran out of memory".to_string(),
+                    (Limit::Interrupt, _) => "before it was interrupted".to_string(),
+                    (Limit::Objective, _) => "within its objective limit".to_string(),
+                };
+                let d = Diagnostic::error(
+                    format!("the solver found no schedule {within}"),
+                    cell.settings.span,
+                );
+                match limit {
+                    Limit::Time => d.with_hint("raise the time limit (`--time-limit`)"),
+                    _ => d,
+                }
+            }
+            ScheduleError::Solver(e) => Diagnostic::error_without_span(e.to_string())
+                .with_note("set by the cell's `solver` settings or CELLC_HIGHS_OPTS"),
         }
     }
 }

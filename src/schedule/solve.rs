@@ -7,14 +7,47 @@
 //! explains why no schedule exists. A time limit is not an error: the best schedule found is
 //! returned with its gap.
 
-use crate::milp::{ColId, MilpSolution, SolveOptions, SolveStatus};
+use crate::milp::{ColId, MilpSolution, SolveError, SolveOptions, SolveStatus};
 use crate::model::{Cell, CycleBound, OpId, RobotId, ZoneId};
 
 use super::check::{CheckReport, check};
 use super::compile::{Compiled, Goal, compile, compile_with_horizon};
 use super::graph::Graph;
 use super::input::Inputs;
+use super::lns::LnsLimits;
 use super::{Binding, ScheduleError};
+
+/// How the scheduler solves: the MILP solver's options, and the work around the energy solve
+/// of a large MILP (at least [`LNS_MIN_DISJUNCTIONS`] order binaries). The library reads no
+/// environment; the command line builds these (see `docs/scheduling.md`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScheduleOptions {
+    /// HiGHS's options for every MILP solved (the sub-solves derive theirs from them).
+    pub solver: SolveOptions,
+    /// Add the pair and zone bounds of [`super::bound`] before the energy solve.
+    pub pair_bounds: bool,
+    /// Limits of the large-neighbourhood search ([`super::lns`]) that finds the energy solve's
+    /// first incumbent; `passes: 0` turns it off. Its wall-clock budget is at most 60 % of the
+    /// time limit.
+    pub lns: LnsLimits,
+}
+
+impl Default for ScheduleOptions {
+    fn default() -> Self {
+        ScheduleOptions::from(SolveOptions::default())
+    }
+}
+
+impl From<SolveOptions> for ScheduleOptions {
+    /// The solver's options with the default pair bounds and search.
+    fn from(solver: SolveOptions) -> Self {
+        ScheduleOptions {
+            solver,
+            pair_bounds: true,
+            lns: LnsLimits::default(),
+        }
+    }
+}
 
 /// The result of the minimum-cycle-time solve.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,13 +120,15 @@ impl Schedule {
 }
 
 fn solution_or_error(
-    sol: MilpSolution,
+    sol: Result<MilpSolution, SolveError>,
     opts: &SolveOptions,
 ) -> Result<MilpSolution, ScheduleError> {
+    let sol = sol?;
     match sol.status {
-        SolveStatus::Optimal | SolveStatus::TimeLimit => Ok(sol),
-        SolveStatus::TimeLimitNoSolution => Err(ScheduleError::NoSolutionInTime {
-            seconds: opts.time_limit.unwrap_or(f64::INFINITY),
+        SolveStatus::Optimal | SolveStatus::Stopped(_) => Ok(sol),
+        SolveStatus::StoppedNoSolution(limit) => Err(ScheduleError::NoSolution {
+            limit,
+            time_limit: opts.time_limit,
         }),
         s => Err(ScheduleError::Unschedulable { status: s.as_str() }),
     }
@@ -103,9 +138,10 @@ fn solution_or_error(
 pub fn min_cycle(
     cell: &Cell,
     inputs: &Inputs,
-    opts: &SolveOptions,
+    opts: &ScheduleOptions,
 ) -> Result<MinCycle, ScheduleError> {
     let (c, start) = min_cycle_model(cell, inputs)?;
+    let opts = &opts.solver;
     let sol = solution_or_error(c.problem.solve_from(opts, &start), opts)?;
     let seconds = sol.values.get(c.cycle.0).copied().unwrap_or(sol.objective);
     Ok(MinCycle {
@@ -164,7 +200,7 @@ pub fn solve(
     cell: &Cell,
     inputs: &Inputs,
     bound: Option<CycleBound>,
-    opts: &SolveOptions,
+    opts: &ScheduleOptions,
 ) -> Result<Schedule, ScheduleError> {
     let mc = min_cycle(cell, inputs, opts)?;
     let bound = bound.or(cell.settings.cycle);
@@ -178,32 +214,25 @@ pub fn solve_at(
     inputs: &Inputs,
     bound: f64,
     mc: &MinCycle,
-    opts: &SolveOptions,
+    opts: &ScheduleOptions,
 ) -> Result<Schedule, ScheduleError> {
+    let below = || ScheduleError::BelowMinimum {
+        bound,
+        minimum: mc.seconds,
+        binding: diagnose(cell, inputs, bound, opts),
+    };
     // A relative bound of 100 % lands exactly on the minimum; allow its rounding.
     let bound = if (bound - mc.seconds).abs() <= 1e-9 * (1.0 + mc.seconds) {
         mc.seconds.max(bound)
     } else {
         bound
     };
-    if bound < mc.seconds {
-        // Below the best schedule found; it is infeasible only if also below the proven bound.
-        if bound < mc.bound - 1e-9 || mc.status == SolveStatus::Optimal {
-            return Err(ScheduleError::BelowMinimum {
-                bound,
-                minimum: mc.seconds,
-                binding: diagnose(cell, inputs, bound, opts),
-            });
-        }
+    // Below the best schedule found, it is infeasible only if also below the proven bound.
+    if bound < mc.seconds && (bound < mc.bound - 1e-9 || mc.status == SolveStatus::Optimal) {
+        return Err(below());
     }
     let mut c = compile(cell, inputs, Goal::Energy { bound }).map_err(|e| match e {
-        ScheduleError::ChainTooLong { .. } | ScheduleError::PairUnorderable { .. } => {
-            ScheduleError::BelowMinimum {
-                bound,
-                minimum: mc.seconds,
-                binding: diagnose(cell, inputs, bound, opts),
-            }
-        }
+        ScheduleError::ChainTooLong { .. } | ScheduleError::PairUnorderable { .. } => below(),
         e => e,
     })?;
     // The minimum-cycle schedule (durations at T0) is feasible at any bound above it.
@@ -214,83 +243,17 @@ pub fn solve_at(
         Vec::new()
     };
     let t = std::time::Instant::now();
-    if c.disjunctions.len() >= LNS_MIN_DISJUNCTIONS && std::env::var_os("CELLC_NO_PAIRS").is_none()
-    {
-        // A guard per sub-cell: 5 % of the time limit (a sub-cell's bound at its limit is
-        // still valid; only a binding guard makes the result depend on timing).
-        let sub = SolveOptions {
-            gap: 1e-4,
-            time_limit: opts.time_limit.map(|s| 0.05 * s),
-            ..*opts
-        };
-        let k = super::bound::add_pair_bounds(cell, inputs, &mut c, bound, &sub, PAIR_NODES);
-        if std::env::var_os("CELLC_HIGHS_LOG").is_some() {
-            eprintln!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64());
-        }
-    }
-    let lns = lns_start(cell, &c, &warm, opts);
-    // The final solve gets what the pair bounds and the LNS left of the time limit.
-    let rest = SolveOptions {
-        time_limit: opts
-            .time_limit
-            .map(|s| (s - t.elapsed().as_secs_f64()).max(0.0)),
-        ..*opts
-    };
-    let sol = match &lns {
-        Some(l) => {
-            let full: Vec<(ColId, f64)> = l
-                .values
-                .iter()
-                .enumerate()
-                .map(|(k, &v)| (ColId(k), v))
-                .collect();
-            c.problem.solve_from(&rest, &full)
-        }
-        None => c.problem.solve_from(&rest, &warm),
-    };
+    let sol = energy_solve(cell, inputs, &mut c, bound, &warm, opts)?;
     let sol = match sol.status {
-        SolveStatus::Infeasible => {
-            return Err(ScheduleError::BelowMinimum {
-                bound,
-                minimum: mc.seconds,
-                binding: diagnose(cell, inputs, bound, opts),
-            });
-        }
-        _ => solution_or_error(sol, opts)?,
+        SolveStatus::Infeasible => return Err(below()),
+        _ => solution_or_error(Ok(sol), &opts.solver)?,
     };
-    let n = cell.operations.len();
     let start: Vec<f64> = c.start.iter().map(|col| sol.values[col.0]).collect();
     let dur: Vec<f64> = c.dur.iter().map(|col| sol.values[col.0]).collect();
     let cycle = sol.values[c.cycle.0];
-    let report = check(
-        cell,
-        inputs,
-        bound,
-        &start,
-        &dur,
-        cycle,
-        1e-6 * (1.0 + bound),
-    );
-    let ops = (0..n)
-        .map(|i| {
-            let pwl = c.pwl[i].as_ref();
-            let energy_milp = match (c.energy[i], pwl) {
-                (Some(e), _) => sol.values[e.0],
-                (None, Some(p)) => p.eval(dur[i]),
-                (None, None) => inputs.ops[i].energy.eval(dur[i]),
-            };
-            OpResult {
-                op: OpId(i),
-                start: start[i],
-                duration: dur[i],
-                t0: inputs.ops[i].min,
-                energy_milp,
-                energy: report.energy.per_op.get(i).copied().unwrap_or(f64::NAN),
-                pwl_error: pwl.map_or(0.0, |p| p.max_error),
-                pwl_rel_error: pwl.map_or(0.0, |p| p.max_rel_error),
-            }
-        })
-        .collect();
+    let tol = 1e-6 * (1.0 + bound);
+    let report = check(cell, inputs, bound, &start, &dur, cycle, tol);
+    let ops = op_results(inputs, &c, &sol.values, &start, &dur, &report);
     Ok(Schedule {
         status: sol.status,
         bound,
@@ -306,63 +269,138 @@ pub fn solve_at(
     })
 }
 
+/// The energy solve of `c` at `bound` from the start `warm`: for a large MILP, pair bounds
+/// first and a first incumbent from the LNS; the final solve gets what they left of the time
+/// limit.
+fn energy_solve(
+    cell: &Cell,
+    inputs: &Inputs,
+    c: &mut Compiled,
+    bound: f64,
+    warm: &[(ColId, f64)],
+    opts: &ScheduleOptions,
+) -> Result<MilpSolution, ScheduleError> {
+    let t = std::time::Instant::now();
+    let large = c.disjunctions.len() >= LNS_MIN_DISJUNCTIONS;
+    if large && opts.pair_bounds {
+        // A guard per sub-cell: 5 % of the time limit (a sub-cell's bound at its limit is
+        // still valid; only a binding guard makes the result depend on timing).
+        let sub = SolveOptions {
+            gap: 1e-4,
+            time_limit: opts.solver.time_limit.map(|s| 0.05 * s),
+            ..opts.solver.clone()
+        };
+        let k = super::bound::add_pair_bounds(cell, inputs, c, bound, &sub, PAIR_NODES)?;
+        if opts.solver.log {
+            eprintln!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64());
+        }
+    }
+    let lns = if large {
+        lns_start(cell, c, warm, opts)?
+    } else {
+        None
+    };
+    let rest = SolveOptions {
+        time_limit: opts
+            .solver
+            .time_limit
+            .map(|s| (s - t.elapsed().as_secs_f64()).max(0.0)),
+        ..opts.solver.clone()
+    };
+    let sol = match &lns {
+        Some(l) => {
+            let full: Vec<(ColId, f64)> = l
+                .values
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (ColId(k), v))
+                .collect();
+            c.problem.solve_from(&rest, &full)
+        }
+        None => c.problem.solve_from(&rest, warm),
+    };
+    Ok(sol?)
+}
+
+/// Each operation's result from the solution `values` of `c` and the checker's `report`.
+fn op_results(
+    inputs: &Inputs,
+    c: &Compiled,
+    values: &[f64],
+    start: &[f64],
+    dur: &[f64],
+    report: &CheckReport,
+) -> Vec<OpResult> {
+    (0..inputs.ops.len())
+        .map(|i| {
+            let pwl = c.pwl[i].as_ref();
+            let energy_milp = match (c.energy[i], pwl) {
+                (Some(e), _) => values[e.0],
+                (None, Some(p)) => p.eval(dur[i]),
+                (None, None) => inputs.ops[i].energy.eval(dur[i]),
+            };
+            OpResult {
+                op: OpId(i),
+                start: start[i],
+                duration: dur[i],
+                t0: inputs.ops[i].min,
+                energy_milp,
+                energy: report.energy.per_op.get(i).copied().unwrap_or(f64::NAN),
+                pwl_error: pwl.map_or(0.0, |p| p.max_error),
+                pwl_rel_error: pwl.map_or(0.0, |p| p.max_rel_error),
+            }
+        })
+        .collect()
+}
+
 /// Branch-and-bound nodes per two-robot sub-cell of the pair bounds ([`super::bound`]).
 pub const PAIR_NODES: u64 = 500;
 
 /// Energy MILPs with at least this many order binaries start from a large-neighbourhood search
-/// ([`super::lns`]); smaller ones (the case study: 18) solve faster without.
+/// ([`super::lns`]) and get pair bounds; smaller ones (the case study: 18) solve faster without.
 pub const LNS_MIN_DISJUNCTIONS: usize = 60;
 
-/// The LNS before the energy solve, for large MILPs. `CELLC_LNS="passes,nodes,total_nodes"`
-/// overrides the limits for tuning (`CELLC_LNS=0`: off).
+/// The LNS before the energy solve of a large MILP, within the limits of `opts.lns`.
 fn lns_start(
     cell: &Cell,
     c: &Compiled,
     warm: &[(ColId, f64)],
-    opts: &SolveOptions,
-) -> Option<super::lns::Lns> {
-    let mut limits = super::lns::LnsLimits::default();
-    if let Some(tl) = opts.time_limit {
+    opts: &ScheduleOptions,
+) -> Result<Option<super::lns::Lns>, SolveError> {
+    let mut limits = opts.lns;
+    if let Some(tl) = opts.solver.time_limit {
         limits.seconds = limits.seconds.min(0.6 * tl);
     }
-    if let Ok(v) = std::env::var("CELLC_LNS") {
-        let mut it = v.split(',').map(|x| x.trim().parse::<u64>().ok());
-        if let Some(Some(p)) = it.next() {
-            limits.passes = usize::try_from(p).unwrap_or(0);
-        }
-        if let Some(Some(k)) = it.next() {
-            limits.nodes = k;
-        }
-        if let Some(Some(k)) = it.next() {
-            limits.total_nodes = k;
-        }
-    }
-    if c.disjunctions.len() < LNS_MIN_DISJUNCTIONS || warm.is_empty() || limits.passes == 0 {
-        return None;
+    if warm.is_empty() || limits.passes == 0 {
+        return Ok(None);
     }
     // The LP relaxation's bound: the search stops once within the gap of it.
     let mut relaxed = c.problem.clone();
     for col in &mut relaxed.columns {
         col.kind = crate::milp::VarKind::Continuous;
     }
-    let lp = relaxed.solve(opts);
-    if lp.status == SolveStatus::Optimal {
-        limits.lower_bound = lp.objective;
-        limits.gap = opts.gap;
-    }
-    let l = super::lns::improve(cell, c, warm, opts, &limits)?;
-    if std::env::var_os("CELLC_HIGHS_LOG").is_some() {
+    let lp = relaxed.solve(&opts.solver)?;
+    let lower_bound = (lp.status == SolveStatus::Optimal).then_some(lp.objective);
+    let Some(l) = super::lns::improve(cell, c, warm, &opts.solver, &limits, lower_bound)? else {
+        return Ok(None);
+    };
+    if opts.solver.log {
         eprintln!(
             "lns: {} -> {} J, {} sub-MILPs, {} improving, {} nodes, {:.2} s",
             l.initial, l.objective, l.solves, l.improvements, l.nodes, l.seconds
         );
     }
-    Some(l)
+    Ok(Some(l))
 }
 
 /// What keeps the cycle time above `bound`: the longest precedence chain, a robot's load, a
 /// single zone, or a combination of zones.
-pub fn diagnose(cell: &Cell, inputs: &Inputs, bound: f64, opts: &SolveOptions) -> Option<Binding> {
+pub fn diagnose(
+    cell: &Cell,
+    inputs: &Inputs,
+    bound: f64,
+    opts: &ScheduleOptions,
+) -> Option<Binding> {
     let dmin: Vec<f64> = inputs.ops.iter().map(|o| o.min).collect();
     let graph = Graph::new(cell).ok()?;
     let w = graph.windows(&dmin, bound);
