@@ -24,98 +24,107 @@ const ROBOT_ITEMS: &[&str] = &[
 /// Lowers a robot; on errors (reported) the robot is still returned so that its name resolves.
 pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
     let (source, dof) = match &r.source {
-        ast::RobotSource::Builtin(name) => match crate::dynamics::builtin_dof(&name.name) {
-            Some(n) => (
-                RobotSource::Builtin {
-                    name: name.name.clone(),
-                },
-                Some(n),
-            ),
-            None => {
-                let names = crate::dynamics::BUILTIN_NAMES;
-                let mut d = Diagnostic::error(
-                    format!("no built-in robot model named `{}`", name.name),
-                    name.span,
-                )
-                .with_label("unknown model");
-                d = match crate::syntax::parse::closest(&name.name, names.iter().copied()) {
-                    Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                    None => d.with_hint(format!(
-                        "built-in models: {}; or use `urdf \"file\" from \"base\" to \"tip\"` or `dh standard {{ … }}`",
-                        names.join(", ")
-                    )),
-                };
-                lw.sink.push(d);
-                (
-                    RobotSource::Builtin {
-                        name: name.name.clone(),
-                    },
-                    None,
-                )
-            }
-        },
+        ast::RobotSource::Builtin(name) => builtin_source(lw, name),
         ast::RobotSource::Urdf { file, base, tip } => {
             let path = lw.check_readable(file, "URDF file");
-            (
-                RobotSource::Urdf {
-                    written: file.value.clone(),
-                    path,
-                    base: base.value.clone(),
-                    tip: tip.value.clone(),
-                },
-                None,
-            )
-        }
-        ast::RobotSource::Dh { convention } => {
-            let conv = match convention.name.as_str() {
-                "standard" => DhConvention::Standard,
-                "modified" => DhConvention::Modified,
-                other => {
-                    let mut d = Diagnostic::error(
-                        format!("unknown DH convention `{other}`"),
-                        convention.span,
-                    );
-                    d = match crate::syntax::parse::closest(other, ["standard", "modified"]) {
-                        Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                        None => d.with_hint("write `dh standard` or `dh modified`"),
-                    };
-                    lw.sink.push(d);
-                    DhConvention::Standard
-                }
+            let source = RobotSource::Urdf {
+                written: file.value.clone(),
+                path,
+                base: base.value.clone(),
+                tip: tip.value.clone(),
             };
-            let mut links = Vec::new();
-            for item in &r.items {
-                if let ast::RobotItem::Link(l) = item
-                    && let Some(link) = lower_link(lw, l)
-                {
-                    links.push(link);
-                }
-            }
-            let written = r
-                .items
-                .iter()
-                .filter(|i| matches!(i, ast::RobotItem::Link(_)))
-                .count();
-            if written == 0 {
-                lw.sink.push(
-                    Diagnostic::error("a DH robot needs at least one `link { … }`", r.span)
-                        .with_hint("add `link { a 0.4 m; alpha 0 deg; d 0 m; theta 0 deg; mass 5 kg; com [0.2, 0, 0] m; inertia [0.01, 0.1, 0.1, 0, 0, 0] kg*m^2 }`"),
-                );
-            }
-            (
-                RobotSource::Dh {
-                    convention: conv,
-                    links,
-                },
-                Some(written),
-            )
+            (source, None)
+        }
+        ast::RobotSource::Dh { convention } => dh_source(lw, r, convention),
+    };
+    let mut robot = model::Robot::new(r.name.name.clone(), source, dof, r.span);
+    let home_lit = robot_items(lw, r, &mut robot);
+    if let Some(n) = robot.dof {
+        check_joint_counts(lw, r, &robot, home_lit, n);
+    }
+    if let (Some(h), Some(v)) = (&robot.home, home_lit)
+        && robot.dof.is_none_or(|n| h.len() == n)
+    {
+        let limits = effective_limits(&robot);
+        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, "the home pose");
+    }
+    robot
+}
+
+/// A built-in model by name, with its joint count (none for an unknown name, reported).
+fn builtin_source(lw: &mut Lower, name: &ast::Ident) -> (RobotSource, Option<usize>) {
+    let source = RobotSource::Builtin {
+        name: name.name.clone(),
+    };
+    if let Some(n) = crate::dynamics::builtin_dof(&name.name) {
+        return (source, Some(n));
+    }
+    let names = crate::dynamics::BUILTIN_NAMES;
+    let d = Diagnostic::error(
+        format!("no built-in robot model named `{}`", name.name),
+        name.span,
+    )
+    .with_label("unknown model");
+    let d = match crate::syntax::parse::closest(&name.name, names.iter().copied()) {
+        Some(c) => d.with_hint(format!("did you mean `{c}`?")),
+        None => d.with_hint(format!(
+            "built-in models: {}; or use `urdf \"file\" from \"base\" to \"tip\"` or `dh standard {{ … }}`",
+            names.join(", ")
+        )),
+    };
+    lw.sink.push(d);
+    (source, None)
+}
+
+/// A DH table from the robot's `link` rows; its joint count is the number of rows written.
+fn dh_source(
+    lw: &mut Lower,
+    r: &ast::Robot,
+    convention: &ast::Ident,
+) -> (RobotSource, Option<usize>) {
+    let conv = match convention.name.as_str() {
+        "standard" => DhConvention::Standard,
+        "modified" => DhConvention::Modified,
+        other => {
+            let d = Diagnostic::error(format!("unknown DH convention `{other}`"), convention.span);
+            let d = match crate::syntax::parse::closest(other, ["standard", "modified"]) {
+                Some(c) => d.with_hint(format!("did you mean `{c}`?")),
+                None => d.with_hint("write `dh standard` or `dh modified`"),
+            };
+            lw.sink.push(d);
+            DhConvention::Standard
         }
     };
-    let is_dh = matches!(r.source, ast::RobotSource::Dh { .. });
+    let rows: Vec<&ast::Link> = (r.items.iter())
+        .filter_map(|item| match item {
+            ast::RobotItem::Link(l) => Some(l),
+            _ => None,
+        })
+        .collect();
+    let links = rows.iter().filter_map(|l| lower_link(lw, l)).collect();
+    if rows.is_empty() {
+        lw.sink.push(
+            Diagnostic::error("a DH robot needs at least one `link { … }`", r.span)
+                .with_hint("add `link { a 0.4 m; alpha 0 deg; d 0 m; theta 0 deg; mass 5 kg; com [0.2, 0, 0] m; inertia [0.01, 0.1, 0.1, 0, 0, 0] kg*m^2 }`"),
+        );
+    }
+    let source = RobotSource::Dh {
+        convention: conv,
+        links,
+    };
+    (source, Some(rows.len()))
+}
 
-    let mut robot = model::Robot::new(r.name.name.clone(), source, dof, r.span);
+/// The items of a robot's body into `robot`, each at most once (`link` rows aside); returns
+/// the literal of its home pose.
+fn robot_items<'a>(
+    lw: &mut Lower,
+    r: &'a ast::Robot,
+    robot: &mut model::Robot,
+) -> Option<&'a ast::Vector> {
+    let is_dh = matches!(r.source, ast::RobotSource::Dh { .. });
     let mut seen: Vec<(&str, Span)> = Vec::new();
-    let mut home_lit: Option<&ast::Vector> = None;
+    let mut home_lit = None;
     for item in &r.items {
         let (key, span) = match item {
             ast::RobotItem::Link(l) => ("link", l.span),
@@ -137,182 +146,147 @@ pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
             seen.push((key, span));
         }
         match item {
-            ast::RobotItem::Link(l) => {
-                if !is_dh {
-                    lw.sink.push(
-                        Diagnostic::error("`link` rows belong to a DH robot", l.span).with_hint(
-                            format!(
-                                "declare the robot as `robot {}: dh standard {{ … }}`",
-                                robot.name
-                            ),
-                        ),
-                    );
-                }
-            }
+            ast::RobotItem::Link(l) if !is_dh => lw.sink.push(
+                Diagnostic::error("`link` rows belong to a DH robot", l.span).with_hint(format!(
+                    "declare the robot as `robot {}: dh standard {{ … }}`",
+                    robot.name
+                )),
+            ),
+            ast::RobotItem::Link(_) => {}
             ast::RobotItem::Payload(p) => {
                 if let Some(pl) = lower_payload(lw, p) {
                     robot.payload = Some(pl);
                 }
             }
-            ast::RobotItem::Standstill(modes, _) => {
-                for m in modes {
-                    if let Some(prev) = robot.modes.iter().find(|x| x.name == m.name.name) {
-                        let first = prev.span;
-                        lw.sink.push(
-                            Diagnostic::error(
-                                format!("power-saving mode `{}` is declared twice", m.name.name),
-                                m.name.span,
-                            )
-                            .with_secondary(first, "first declared here"),
-                        );
-                        continue;
-                    }
-                    let idle = lw.sink.scalar(&m.after, Quantity::Time);
-                    let idle = lw
-                        .sink
-                        .non_negative(idle, m.after.span, "the minimum idle time");
-                    let power = lw.sink.scalar(&m.power, Quantity::Power);
-                    let power = lw
-                        .sink
-                        .non_negative(power, m.power.span, "the power of a mode");
-                    if let (Some(min_idle), Some(power)) = (idle, power) {
-                        robot.modes.push(PowerMode {
-                            name: m.name.name.clone(),
-                            min_idle,
-                            power,
-                            span: m.span,
-                        });
-                    }
-                }
-            }
+            ast::RobotItem::Standstill(modes, _) => lower_modes(lw, robot, modes),
             ast::RobotItem::Property(p) => {
-                let before = lw.sink.diags.len();
-                match p.key.name.as_str() {
-                    "motors" => robot.drives = lower_drives(lw, p),
-                    "friction" => robot.friction = lower_friction(lw, p),
-                    "limits" => robot.limits = lower_limits(lw, p),
-                    "home" => {
-                        if let Some(ast::Value::Vector(v)) = value(lw, p) {
-                            home_lit = Some(v);
-                            robot.home = lw.sink.flat_in(v, None, Quantity::JointPosition);
-                        } else if !matches!(p.value, ast::PropValue::Value(ast::Value::Vector(_))) {
-                            lw.sink.push(
-                                Diagnostic::error("`home` is a vector of joint values", p.span)
-                                    .with_hint("write e.g. `home [0, 45, 180, 0, 45, 0] deg`"),
-                            );
-                        }
-                    }
-                    "gravity" => match value(lw, p) {
-                        Some(ast::Value::Vector(v)) => {
-                            if let Some(g) =
-                                lw.sink.fixed(v, 3, Quantity::LinearAcceleration, "gravity")
-                            {
-                                robot.gravity = [g[0], g[1], g[2]];
-                            }
-                        }
-                        Some(other) => lw.sink.push(Diagnostic::error(
-                            "gravity is a vector `[x, y, z] m/s^2`",
-                            other.span(),
-                        )),
-                        None => {}
-                    },
-                    _ => unknown_key(lw, &p.key, "robot parameter", ROBOT_ITEMS),
+                if let Some(v) = robot_property(lw, robot, p) {
+                    home_lit = Some(v);
                 }
-                if lw.sink.diags.len() > before {}
             }
         }
     }
+    home_lit
+}
 
-    // Per-joint lists must match the joint count when it is known.
-    if let Some(n) = robot.dof {
-        let mut counts: Vec<(&str, Option<usize>, Option<Span>)> = vec![
-            (
-                "resistance",
-                robot.drives.resistance.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "torque_constant",
-                robot
-                    .drives
-                    .torque_constant
-                    .as_ref()
-                    .and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "back_emf",
-                robot.drives.back_emf.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "gear",
-                robot.drives.gear.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "rotor_inertia",
-                robot.drives.rotor_inertia.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "viscous",
-                robot.friction.viscous.as_ref().and_then(|v| v.count()),
-                robot.friction.span,
-            ),
-            (
-                "coulomb",
-                robot.friction.coulomb.as_ref().and_then(|v| v.count()),
-                robot.friction.span,
-            ),
-            (
-                "position",
-                robot.limits.position.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "velocity",
-                robot.limits.velocity.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "acceleration",
-                robot.limits.acceleration.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "torque",
-                robot.limits.torque.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-        ];
-        if let (Some(h), Some(v)) = (&robot.home, home_lit) {
-            counts.push(("home", Some(h.len()), Some(v.span)));
+/// A `standstill { … }` block: the robot's power-saving modes, each name once.
+fn lower_modes(lw: &mut Lower, robot: &mut model::Robot, modes: &[ast::Mode]) {
+    for m in modes {
+        if let Some(prev) = robot.modes.iter().find(|x| x.name == m.name.name) {
+            let first = prev.span;
+            lw.sink.push(
+                Diagnostic::error(
+                    format!("power-saving mode `{}` is declared twice", m.name.name),
+                    m.name.span,
+                )
+                .with_secondary(first, "first declared here"),
+            );
+            continue;
         }
-        for (what, count, span) in counts {
-            if let Some(c) = count
-                && c != n
-            {
+        let idle = lw.sink.scalar(&m.after, Quantity::Time);
+        let idle = lw
+            .sink
+            .non_negative(idle, m.after.span, "the minimum idle time");
+        let power = lw.sink.scalar(&m.power, Quantity::Power);
+        let power = lw
+            .sink
+            .non_negative(power, m.power.span, "the power of a mode");
+        if let (Some(min_idle), Some(power)) = (idle, power) {
+            robot.modes.push(PowerMode {
+                name: m.name.name.clone(),
+                min_idle,
+                power,
+                span: m.span,
+            });
+        }
+    }
+}
+
+/// One `key value` or `key { … }` property of a robot; returns the home pose's literal when
+/// it is `home`.
+fn robot_property<'a>(
+    lw: &mut Lower,
+    robot: &mut model::Robot,
+    p: &'a ast::Property,
+) -> Option<&'a ast::Vector> {
+    match p.key.name.as_str() {
+        "motors" => robot.drives = lower_drives(lw, p),
+        "friction" => robot.friction = lower_friction(lw, p),
+        "limits" => robot.limits = lower_limits(lw, p),
+        "home" => {
+            if let Some(ast::Value::Vector(v)) = value(lw, p) {
+                robot.home = lw.sink.flat_in(v, None, Quantity::JointPosition);
+                return Some(v);
+            } else if !matches!(p.value, ast::PropValue::Value(ast::Value::Vector(_))) {
                 lw.sink.push(
-                    Diagnostic::error(
-                        format!(
-                            "`{what}` has {c} values but robot `{}` has {n} joints",
-                            robot.name
-                        ),
-                        value_span(r, what).or(span).unwrap_or(r.span),
-                    )
-                    .with_hint(format!("give one value for every joint, or {n} values")),
+                    Diagnostic::error("`home` is a vector of joint values", p.span)
+                        .with_hint("write e.g. `home [0, 45, 180, 0, 45, 0] deg`"),
                 );
             }
         }
+        "gravity" => match value(lw, p) {
+            Some(ast::Value::Vector(v)) => {
+                if let Some(g) = lw.sink.fixed(v, 3, Quantity::LinearAcceleration, "gravity") {
+                    robot.gravity = [g[0], g[1], g[2]];
+                }
+            }
+            Some(other) => lw.sink.push(Diagnostic::error(
+                "gravity is a vector `[x, y, z] m/s^2`",
+                other.span(),
+            )),
+            None => {}
+        },
+        _ => unknown_key(lw, &p.key, "robot parameter", ROBOT_ITEMS),
     }
-    if let (Some(h), Some(v)) = (&robot.home, home_lit)
-        && robot.dof.is_none_or(|n| h.len() == n)
-    {
-        let limits = effective_limits(&robot);
-        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, "the home pose");
+    None
+}
+
+/// Per-joint lists (and the home pose) have one value per joint, or one for all: `n` joints.
+fn check_joint_counts(
+    lw: &mut Lower,
+    r: &ast::Robot,
+    robot: &model::Robot,
+    home_lit: Option<&ast::Vector>,
+    n: usize,
+) {
+    let count = |v: &Option<PerJoint<f64>>| v.as_ref().and_then(|v| v.count());
+    let (d, f, l) = (&robot.drives, &robot.friction, &robot.limits);
+    let mut counts: Vec<(&str, Option<usize>, Option<Span>)> = vec![
+        ("resistance", count(&d.resistance), d.span),
+        ("torque_constant", count(&d.torque_constant), d.span),
+        ("back_emf", count(&d.back_emf), d.span),
+        ("gear", count(&d.gear), d.span),
+        ("rotor_inertia", count(&d.rotor_inertia), d.span),
+        ("viscous", count(&f.viscous), f.span),
+        ("coulomb", count(&f.coulomb), f.span),
+        (
+            "position",
+            l.position.as_ref().and_then(|v| v.count()),
+            l.span,
+        ),
+        ("velocity", count(&l.velocity), l.span),
+        ("acceleration", count(&l.acceleration), l.span),
+        ("torque", count(&l.torque), l.span),
+    ];
+    if let (Some(h), Some(v)) = (&robot.home, home_lit) {
+        counts.push(("home", Some(h.len()), Some(v.span)));
     }
-    robot
+    for (what, count, span) in counts {
+        if let Some(c) = count
+            && c != n
+        {
+            lw.sink.push(
+                Diagnostic::error(
+                    format!(
+                        "`{what}` has {c} values but robot `{}` has {n} joints",
+                        robot.name
+                    ),
+                    value_span(r, what).or(span).unwrap_or(r.span),
+                )
+                .with_hint(format!("give one value for every joint, or {n} values")),
+            );
+        }
+    }
 }
 
 /// The position limits that apply to a robot: the declared ones, else a built-in model's own.

@@ -7,6 +7,9 @@
 //! same bytes: everything is written in declaration order with one fixed float format — and a
 //! [`MilpSolution`] from HiGHS ([`Problem::solve`]) with status, objective, best bound and gap.
 //!
+//! Rows are written as expressions over column ids ([`Expr`]: `(start[b] - start[a] -
+//! dur[a]).geq(lag)`, see [`Problem::add_constraint`]).
+//!
 //! Names are kept as built; the LP writer maps the characters that the LP grammar reserves
 //! (`[`, `]`, `:` and a few more) to safe ones (see [`lp_name`]), so the file is readable by
 //! HiGHS, CPLEX and Gurobi alike.
@@ -15,8 +18,10 @@ use std::fmt::Write as _;
 
 use crate::span::Span;
 
+mod expr;
 mod solve;
 
+pub use expr::{Constraint, Expr};
 pub use solve::{HighsOption, Limit, MilpSolution, SolveError, SolveOptions, SolveStatus};
 
 /// Index of a column in [`Problem::columns`].

@@ -19,8 +19,8 @@
 
 use std::collections::HashSet;
 
-use crate::milp::{ColId, Origin, Problem, Sense, VarKind};
-use crate::model::{Cell, CycleBound, OpId, RobotId, TaskId, ZoneId};
+use crate::milp::{ColId, Constraint, Expr, Origin, Problem, VarKind};
+use crate::model::{Cell, CycleBound, OpId, PowerMode, Robot, RobotId, Task, TaskId, ZoneId};
 use crate::span::Span;
 
 use super::ScheduleError;
@@ -120,21 +120,39 @@ pub fn bound_seconds(bound: Option<CycleBound>, min_cycle: f64) -> f64 {
     }
 }
 
-struct Names(HashSet<String>);
+/// The problem under construction, with names made unique (`#2`, `#3`, ... on a repeat).
+struct Named {
+    p: Problem,
+    names: HashSet<String>,
+}
 
-impl Names {
+impl Named {
     fn unique(&mut self, base: String) -> String {
-        if self.0.insert(base.clone()) {
+        if self.names.insert(base.clone()) {
             return base;
         }
         let mut k = 2;
         loop {
             let n = format!("{base}#{k}");
-            if self.0.insert(n.clone()) {
+            if self.names.insert(n.clone()) {
                 return n;
             }
             k += 1;
         }
+    }
+
+    fn column(&mut self, name: String, kind: VarKind, lo: f64, hi: f64, origin: Origin) -> ColId {
+        let name = self.unique(name);
+        self.p.add_column(name, kind, lo, hi, origin)
+    }
+
+    fn binary(&mut self, name: String, origin: Origin) -> ColId {
+        self.column(name, VarKind::Binary, 0.0, 1.0, origin)
+    }
+
+    fn row(&mut self, name: String, c: Constraint, origin: Origin) {
+        let name = self.unique(name);
+        self.p.add_constraint(name, c, origin);
     }
 }
 
@@ -148,792 +166,784 @@ pub fn compile(cell: &Cell, inputs: &Inputs, goal: Goal) -> Result<Compiled, Sch
 
 /// Compiles `cell` for `goal`; for [`Goal::MinCycle`], `horizon` (a known schedule's makespan)
 /// replaces the serial horizon `Σ durations + Σ lags`, which tightens every big-M.
+///
+/// The blocks of the formulation, in the order their columns and rows are written: start,
+/// duration and cycle columns; precedences (eq. 17); zone and task-order disjunctions (eq. 19);
+/// load cuts; the cycle; then, for least energy, PWL energy, holding power idle at home and
+/// between a task's operations, and power-saving modes.
 pub fn compile_with_horizon(
     cell: &Cell,
     inputs: &Inputs,
     goal: Goal,
     horizon: Option<f64>,
 ) -> Result<Compiled, ScheduleError> {
-    let n = cell.operations.len();
-    if inputs.ops.len() != n || inputs.home_power.len() != cell.robots.len() {
-        return Err(ScheduleError::SizeMismatch);
+    let mut b = Builder::new(Frame::new(cell, inputs, goal, horizon)?);
+    b.precedences();
+    let pairs = b.f.zone_pairs().into_iter().chain(b.f.task_pairs());
+    for pair in pairs {
+        b.disjunction(pair)?;
     }
-    let graph = Graph::new(cell).map_err(|ops| ScheduleError::PrecedenceCycle { ops })?;
-    let dmin: Vec<f64> = inputs.ops.iter().map(|o| o.min).collect();
-    let dmax: Vec<f64> = match goal {
-        Goal::MinCycle => dmin.clone(),
-        Goal::Energy { .. } => inputs.ops.iter().map(|o| o.max).collect(),
-    };
-    let horizon = match goal {
-        Goal::MinCycle => {
-            let serial = serial_horizon(cell, &dmin);
-            horizon.map_or(serial, |h| h.min(serial))
+    b.load_cuts();
+    b.cycle_rows();
+    match goal {
+        Goal::MinCycle => b.out.p.add_objective(b.cycle, 1.0),
+        Goal::Energy { .. } => {
+            b.pwl_energy();
+            b.idle_at_home();
+            b.idle_in_tasks();
+            b.power_modes();
         }
-        Goal::Energy { bound } => bound,
-    };
-    let w = graph.windows(&dmin, horizon);
-    for i in 0..n {
-        if w.es[i] + dmin[i] > w.lf[i] + 1e-9 * (1.0 + horizon) {
-            let (chain, edges) = graph.chain_through(&w, OpId(i));
-            let length = chain.iter().map(|o| dmin[o.0]).sum::<f64>()
-                + edges.iter().map(|&e| graph.edges[e].lag).sum::<f64>();
-            return Err(ScheduleError::ChainTooLong {
-                chain,
-                precedences: edges
-                    .iter()
-                    .filter_map(|&e| graph.edges[e].precedence)
-                    .collect(),
-                length,
-                bound: horizon,
-            });
+    }
+    Ok(b.finish())
+}
+
+/// What the formulation is built from: the cell, its inputs, the precedence graph and the time
+/// windows under the horizon.
+struct Frame<'a> {
+    cell: &'a Cell,
+    inputs: &'a Inputs,
+    goal: Goal,
+    graph: Graph,
+    w: Windows,
+    dmin: Vec<f64>,
+    /// The cycle bound (least energy) or the horizon of the minimum cycle time, s.
+    horizon: f64,
+    /// Each operation's qualified name.
+    qn: Vec<String>,
+}
+
+impl<'a> Frame<'a> {
+    /// The frame, or why no schedule exists: a size mismatch, a precedence cycle, or a chain of
+    /// precedences longer than the horizon.
+    fn new(
+        cell: &'a Cell,
+        inputs: &'a Inputs,
+        goal: Goal,
+        horizon: Option<f64>,
+    ) -> Result<Self, ScheduleError> {
+        if inputs.ops.len() != cell.operations.len() || inputs.home_power.len() != cell.robots.len()
+        {
+            return Err(ScheduleError::SizeMismatch);
         }
+        let graph = Graph::new(cell).map_err(|ops| ScheduleError::PrecedenceCycle { ops })?;
+        let dmin: Vec<f64> = inputs.ops.iter().map(|o| o.min).collect();
+        let horizon = match goal {
+            Goal::MinCycle => {
+                let serial = serial_horizon(cell, &dmin);
+                horizon.map_or(serial, |h| h.min(serial))
+            }
+            Goal::Energy { bound } => bound,
+        };
+        let w = graph.windows(&dmin, horizon);
+        let f = Frame {
+            cell,
+            inputs,
+            goal,
+            graph,
+            w,
+            dmin,
+            horizon,
+            qn: cell.operations.iter().map(|o| o.qualified_name()).collect(),
+        };
+        f.check_chains()?;
+        Ok(f)
     }
 
-    let mut p = Problem::new(format!(
-        "{} ({})",
-        cell.name,
-        match goal {
+    /// Every operation fits its window: no chain of precedences is longer than the horizon.
+    fn check_chains(&self) -> Result<(), ScheduleError> {
+        let (g, w, dmin) = (&self.graph, &self.w, &self.dmin);
+        for i in 0..dmin.len() {
+            if w.es[i] + dmin[i] > w.lf[i] + 1e-9 * (1.0 + self.horizon) {
+                let (chain, edges) = g.chain_through(w, OpId(i));
+                let length = chain.iter().map(|o| dmin[o.0]).sum::<f64>()
+                    + edges.iter().map(|&e| g.edges[e].lag).sum::<f64>();
+                return Err(ScheduleError::ChainTooLong {
+                    chain,
+                    precedences: edges
+                        .iter()
+                        .filter_map(|&e| g.edges[e].precedence)
+                        .collect(),
+                    length,
+                    bound: self.horizon,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn op_origin(&self, i: usize) -> Origin {
+        let span = self
+            .cell
+            .operations
+            .get(i)
+            .map_or(Span::default(), |o| o.span);
+        Origin::new("operation", self.qn[i].clone(), span)
+    }
+
+    fn cycle_origin(&self) -> Origin {
+        let span = match self.cell.settings.cycle {
+            Some(CycleBound::Absolute { span, .. })
+            | Some(CycleBound::RelativeToMinimum { span, .. }) => span,
+            None => self.cell.settings.span,
+        };
+        Origin::new("cell", "cycle bound", span)
+    }
+
+    /// True when `a` can end before `b` starts within their windows.
+    fn can_precede(&self, a: usize, b: usize) -> bool {
+        let (w, dmin) = (&self.w, &self.dmin);
+        w.es[a] + dmin[a] <= w.lf[b] - dmin[b] + EPS
+    }
+
+    /// The robots of `r`'s non-empty tasks, in cell order.
+    fn tasks_of(&self, r: usize) -> Vec<&'a Task> {
+        let cell = self.cell;
+        cell.tasks
+            .iter()
+            .filter(|t| t.robot == RobotId(r) && !t.ops.is_empty())
+            .collect()
+    }
+
+    /// Zone pairs: two bookings of one zone by different robots. A booking is a run of
+    /// consecutive operations of one task in the zone, during which the robot stays in it.
+    fn zone_pairs(&self) -> Vec<OrderPair> {
+        let (cell, qn) = (self.cell, &self.qn);
+        let blocks = zone_blocks(cell);
+        let block_name = |b: &ZoneBlock| {
+            if b.first == b.last {
+                qn[b.first.0].clone()
+            } else {
+                format!("{}..{}", qn[b.first.0], cell.operations[b.last.0].name)
+            }
+        };
+        let mut pairs = Vec::new();
+        for (x, bx) in blocks.iter().enumerate() {
+            for by in blocks.iter().skip(x + 1) {
+                if bx.zone != by.zone || bx.robot == by.robot {
+                    continue;
+                }
+                let zone = &cell.zones[bx.zone.0];
+                pairs.push(OrderPair {
+                    kind: DisjunctionKind::Zone(bx.zone),
+                    a: Booking::of(bx.first, bx.last),
+                    b: Booking::of(by.first, by.last),
+                    label: format!("{}:{}|{}", zone.name, block_name(bx), block_name(by)),
+                    origin: Origin::new("zone", zone.name.clone(), zone.span),
+                });
+            }
+        }
+        pairs
+    }
+
+    /// Task pairs: two tasks of one robot never overlap.
+    fn task_pairs(&self) -> Vec<OrderPair> {
+        let cell = self.cell;
+        let mut pairs = Vec::new();
+        for (a, ta) in cell.tasks.iter().enumerate() {
+            for (b, tb) in cell.tasks.iter().enumerate().skip(a + 1) {
+                if ta.robot != tb.robot {
+                    continue;
+                }
+                let (Some(&fa), Some(&la), Some(&fb), Some(&lb)) =
+                    (ta.ops.first(), ta.ops.last(), tb.ops.first(), tb.ops.last())
+                else {
+                    continue;
+                };
+                pairs.push(OrderPair {
+                    kind: DisjunctionKind::Tasks(TaskId(a), TaskId(b)),
+                    a: Booking::of(fa, la),
+                    b: Booking::of(fb, lb),
+                    label: format!("{}|{}", ta.qualified_name(), tb.qualified_name()),
+                    origin: Origin::new("task", ta.qualified_name(), ta.span),
+                });
+            }
+        }
+        pairs
+    }
+}
+
+/// A run of operations that is booked as one: its first and last operation.
+#[derive(Debug, Clone, Copy)]
+struct Booking {
+    first: usize,
+    last: usize,
+}
+
+impl Booking {
+    fn of(first: OpId, last: OpId) -> Self {
+        Booking {
+            first: first.0,
+            last: last.0,
+        }
+    }
+}
+
+/// Two bookings that must not overlap, in an order the solver chooses (eq. 19): of one zone by
+/// different robots, or two tasks of one robot. "a before b": `a.last` ends before `b.first`
+/// starts.
+struct OrderPair {
+    kind: DisjunctionKind,
+    a: Booking,
+    b: Booking,
+    /// `zone:a|b` or `task|task`, for the names of its binary and rows.
+    label: String,
+    origin: Origin,
+}
+
+/// The MILP built block by block, one method per block of the formulation.
+struct Builder<'a> {
+    f: Frame<'a>,
+    out: Named,
+    start: Vec<ColId>,
+    dur: Vec<ColId>,
+    cycle: ColId,
+    energy: Vec<Option<ColId>>,
+    pwl: Vec<Option<Pwl>>,
+    disjunctions: Vec<Disjunction>,
+    decided: usize,
+}
+
+impl<'a> Builder<'a> {
+    /// The problem with its timing columns: `start[op]` in its window, `dur[op]` in
+    /// `[min, max]` (eq. 18: at least T0; exactly T0 for the minimum cycle time), and `cycle`.
+    fn new(f: Frame<'a>) -> Self {
+        let name = match f.goal {
             Goal::MinCycle => "minimum cycle time".to_string(),
             Goal::Energy { bound } => format!("least energy, cycle <= {} s", fmt_s(bound)),
-        }
-    ));
-    let mut names = Names(HashSet::new());
-    let qn: Vec<String> = cell.operations.iter().map(|o| o.qualified_name()).collect();
-    let op_origin = |i: usize| {
-        Origin::new(
-            "operation",
-            qn[i].clone(),
-            cell.operations.get(i).map_or(Span::default(), |o| o.span),
-        )
-    };
-    let cycle_span = match cell.settings.cycle {
-        Some(CycleBound::Absolute { span, .. })
-        | Some(CycleBound::RelativeToMinimum { span, .. }) => span,
-        None => cell.settings.span,
-    };
-    let cell_origin = Origin::new("cell", "cycle bound", cycle_span);
-
-    // Columns: start, dur per operation; then the cycle.
-    let mut start = Vec::with_capacity(n);
-    let mut dur = Vec::with_capacity(n);
-    for i in 0..n {
-        let lo = w.es[i];
-        let hi = (w.lf[i] - dmin[i]).max(lo);
-        let nm = names.unique(format!("start[{}]", qn[i]));
-        start.push(p.add_column(nm, VarKind::Continuous, lo, hi + EPS, op_origin(i)));
-    }
-    for i in 0..n {
-        let nm = names.unique(format!("dur[{}]", qn[i]));
-        let hi = dmax[i].min(w.lf[i] - w.es[i]).max(dmin[i]);
-        dur.push(p.add_column(nm, VarKind::Continuous, dmin[i], hi, op_origin(i)));
-    }
-    // Under a cycle bound the cell runs at that period (the takt of the line): a robot that is
-    // done early waits, at its holding power, until the next cycle starts. So the cycle is fixed
-    // at the bound, and every strategy is compared over the same period.
-    let cycle_lo = match goal {
-        Goal::MinCycle => 0.0,
-        Goal::Energy { .. } => horizon,
-    };
-    let cycle = p.add_column(
-        names.unique("cycle".into()),
-        VarKind::Continuous,
-        cycle_lo,
-        horizon,
-        cell_origin.clone(),
-    );
-
-    // Task sequences and precedences (eq. 17): start_to - start_from - dur_from >= lag.
-    for e in &graph.edges {
-        let (i, j) = (e.from.0, e.to.0);
-        let (name, origin) = match e.precedence {
-            None => {
-                let t = cell.operations[j].task;
-                let task = &cell.tasks[t.0];
-                (
-                    format!(
-                        "seq[{}:{},{}]",
-                        task.qualified_name(),
-                        cell.operations[i].name,
-                        cell.operations[j].name
-                    ),
-                    Origin::new("task", task.qualified_name(), task.span),
-                )
-            }
-            Some(k) => {
-                let pr = &cell.precedences[k];
-                let label = format!("{} after {}", qn[j], qn[i]);
-                (
-                    format!("prec[{},{}]", qn[i], qn[j]),
-                    Origin::new("precedence", label, pr.span),
-                )
-            }
         };
-        let nm = names.unique(name);
-        p.add_row(
-            nm,
-            [(start[j], 1.0), (start[i], -1.0), (dur[i], -1.0)],
-            Sense::Ge,
-            e.lag,
-            origin,
+        let mut out = Named {
+            p: Problem::new(format!("{} ({name})", f.cell.name)),
+            names: HashSet::new(),
+        };
+        let n = f.dmin.len();
+        let (w, dmin) = (&f.w, &f.dmin);
+        let start = (0..n)
+            .map(|i| {
+                let lo = w.es[i];
+                let hi = (w.lf[i] - dmin[i]).max(lo);
+                let name = format!("start[{}]", f.qn[i]);
+                out.column(name, VarKind::Continuous, lo, hi + EPS, f.op_origin(i))
+            })
+            .collect();
+        let dur = (0..n)
+            .map(|i| {
+                let dmax = match f.goal {
+                    Goal::MinCycle => dmin[i],
+                    Goal::Energy { .. } => f.inputs.ops[i].max,
+                };
+                let hi = dmax.min(w.lf[i] - w.es[i]).max(dmin[i]);
+                let name = format!("dur[{}]", f.qn[i]);
+                out.column(name, VarKind::Continuous, dmin[i], hi, f.op_origin(i))
+            })
+            .collect();
+        // Under a cycle bound the cell runs at that period (the takt of the line): a robot that
+        // is done early waits, at its holding power, until the next cycle starts. So the cycle
+        // is fixed at the bound, and every strategy is compared over the same period.
+        let cycle_lo = match f.goal {
+            Goal::MinCycle => 0.0,
+            Goal::Energy { .. } => f.horizon,
+        };
+        let cycle = out.column(
+            "cycle".into(),
+            VarKind::Continuous,
+            cycle_lo,
+            f.horizon,
+            f.cycle_origin(),
         );
+        Builder {
+            f,
+            out,
+            start,
+            dur,
+            cycle,
+            energy: vec![None; n],
+            pwl: vec![None; n],
+            disjunctions: Vec::new(),
+            decided: 0,
+        }
     }
 
-    // Disjunctions: zones between robots, and a robot's tasks.
-    let mut disjunctions = Vec::new();
-    let mut decided = 0usize;
-    let can_precede = |a: usize, b: usize| w.es[a] + dmin[a] <= w.lf[b] - dmin[b] + EPS;
-    // (a_first, a_last, b_first, b_last, kind, label, origin): "a before b" means
-    // end(a_last) <= start(b_first). Zones are booked per block: a run of consecutive
-    // operations of one task in the zone, during which the robot stays in it.
-    let mut pairs: Vec<(usize, usize, usize, usize, DisjunctionKind, String, Origin)> = Vec::new();
-    let blocks = zone_blocks(cell);
-    let block_name = |b: &ZoneBlock| {
-        if b.first == b.last {
-            qn[b.first.0].clone()
-        } else {
-            format!("{}..{}", qn[b.first.0], cell.operations[b.last.0].name)
-        }
-    };
-    for (x, bx) in blocks.iter().enumerate() {
-        for by in blocks.iter().skip(x + 1) {
-            if bx.zone != by.zone || bx.robot == by.robot {
-                continue;
-            }
-            let zone = &cell.zones[bx.zone.0];
-            pairs.push((
-                bx.first.0,
-                bx.last.0,
-                by.first.0,
-                by.last.0,
-                DisjunctionKind::Zone(bx.zone),
-                format!("{}:{}|{}", zone.name, block_name(bx), block_name(by)),
-                Origin::new("zone", zone.name.clone(), zone.span),
-            ));
+    fn finish(self) -> Compiled {
+        Compiled {
+            problem: self.out.p,
+            goal: self.f.goal,
+            start: self.start,
+            dur: self.dur,
+            energy: self.energy,
+            cycle: self.cycle,
+            pwl: self.pwl,
+            windows: self.f.w,
+            disjunctions: self.disjunctions,
+            decided_pairs: self.decided,
         }
     }
-    for (a, ta) in cell.tasks.iter().enumerate() {
-        for (b, tb) in cell.tasks.iter().enumerate().skip(a + 1) {
-            if ta.robot != tb.robot {
-                continue;
-            }
-            let (Some(&fa), Some(&la), Some(&fb), Some(&lb)) =
-                (ta.ops.first(), ta.ops.last(), tb.ops.first(), tb.ops.last())
-            else {
-                continue;
+
+    /// `end[op] = start[op] + dur[op]`.
+    fn end(&self, i: usize) -> Expr {
+        self.start[i] + self.dur[i]
+    }
+
+    /// Task sequences and precedences (eq. 17): an operation starts at least the lag after its
+    /// predecessor ends, `start[j] - start[i] - dur[i] >= lag`.
+    fn precedences(&mut self) {
+        let (cell, qn) = (self.f.cell, &self.f.qn);
+        for e in &self.f.graph.edges {
+            let (i, j) = (e.from.0, e.to.0);
+            let (name, origin) = match e.precedence {
+                None => {
+                    let task = &cell.tasks[cell.operations[j].task.0];
+                    let (a, b) = (&cell.operations[i].name, &cell.operations[j].name);
+                    (
+                        format!("seq[{}:{a},{b}]", task.qualified_name()),
+                        Origin::new("task", task.qualified_name(), task.span),
+                    )
+                }
+                Some(k) => {
+                    let label = format!("{} after {}", qn[j], qn[i]);
+                    (
+                        format!("prec[{},{}]", qn[i], qn[j]),
+                        Origin::new("precedence", label, cell.precedences[k].span),
+                    )
+                }
             };
-            pairs.push((
-                fa.0,
-                la.0,
-                fb.0,
-                lb.0,
-                DisjunctionKind::Tasks(TaskId(a), TaskId(b)),
-                format!("{}|{}", ta.qualified_name(), tb.qualified_name()),
-                Origin::new("task", ta.qualified_name(), ta.span),
-            ));
+            let row = (self.start[j] - self.start[i] - self.dur[i]).geq(e.lag);
+            self.out.row(name, row, origin);
         }
     }
-    for (a_start, a_end, b_start, b_end, kind, label, origin) in pairs {
-        let (tag, row_tag) = match kind {
-            DisjunctionKind::Zone(_) => ("excl", "excl"),
-            DisjunctionKind::Tasks(..) => ("order", "order"),
-        };
-        let ab_forced = graph.ordered(OpId(a_end), OpId(b_start));
-        let ba_forced = graph.ordered(OpId(b_end), OpId(a_start));
-        if ab_forced || ba_forced {
-            decided += 1;
-            continue;
+
+    /// One zone or task-order disjunction (eq. 19), with σ = 1 for "a before b":
+    /// `start[b.first] - end[a.last] >= -M_ab (1 - σ)` and
+    /// `start[a.first] - end[b.last] >= -M_ba σ`, each big-M the most the other order can
+    /// violate its row within the windows (`M_ab = lf[a.last] - es[b.first]`). Where the
+    /// precedences or the windows decide the order there is no binary (one row or none); where
+    /// neither order fits, the pair is unorderable.
+    fn disjunction(&mut self, pair: OrderPair) -> Result<(), ScheduleError> {
+        let OrderPair {
+            kind,
+            a,
+            b,
+            label,
+            origin,
+        } = pair;
+        let g = &self.f.graph;
+        if g.ordered(OpId(a.last), OpId(b.first)) || g.ordered(OpId(b.last), OpId(a.first)) {
+            self.decided += 1;
+            return Ok(());
         }
-        let ab_possible = can_precede(a_end, b_start);
-        let ba_possible = can_precede(b_end, a_start);
-        let row_ab = |p: &mut Problem, names: &mut Names, m: Option<(ColId, f64)>| {
-            // start_b - start_a_end - dur_a_end (- M sigma) >= (-M)
-            let nm = names.unique(format!("{row_tag}[{}]", then(&label, true)));
-            let mut terms = vec![
-                (start[b_start], 1.0),
-                (start[a_end], -1.0),
-                (dur[a_end], -1.0),
-            ];
-            let mut rhs = 0.0;
-            if let Some((c, big)) = m {
-                terms.push((c, -big));
-                rhs = -big;
-            }
-            p.add_row(nm, terms, Sense::Ge, rhs, origin.clone());
+        let ab = self.f.can_precede(a.last, b.first);
+        let ba = self.f.can_precede(b.last, a.first);
+        let tag = match kind {
+            DisjunctionKind::Zone(_) => "excl",
+            DisjunctionKind::Tasks(..) => "order",
         };
-        let row_ba = |p: &mut Problem, names: &mut Names, m: Option<(ColId, f64)>| {
-            let nm = names.unique(format!("{row_tag}[{}]", then(&label, false)));
-            let mut terms = vec![
-                (start[a_start], 1.0),
-                (start[b_end], -1.0),
-                (dur[b_end], -1.0),
-            ];
-            if let Some((c, big)) = m {
-                terms.push((c, big));
-            }
-            p.add_row(nm, terms, Sense::Ge, 0.0, origin.clone());
-        };
-        match (ab_possible, ba_possible) {
+        let sigma = match (ab, ba) {
             (false, false) => {
                 return Err(ScheduleError::PairUnorderable {
                     kind,
-                    a: OpId(a_end),
-                    b: OpId(b_end),
-                    bound: horizon,
+                    a: OpId(a.last),
+                    b: OpId(b.last),
+                    bound: self.f.horizon,
                 });
             }
-            (true, false) => {
-                decided += 1;
-                row_ab(&mut p, &mut names, None);
+            (true, true) => Some(self.out.binary(format!("{tag}[{label}]"), origin.clone())),
+            _ => {
+                self.decided += 1;
+                None
             }
-            (false, true) => {
-                decided += 1;
-                row_ba(&mut p, &mut names, None);
-            }
-            (true, true) => {
-                let col = p.add_column(
-                    names.unique(format!("{tag}[{label}]")),
-                    VarKind::Binary,
-                    0.0,
-                    1.0,
-                    origin.clone(),
-                );
-                // Big-M per pair (eq. 19): the most the other order can violate the row.
-                let m_ab = round_up((w.lf[a_end] - w.es[b_start]).max(0.0) + EPS);
-                let m_ba = round_up((w.lf[b_end] - w.es[a_start]).max(0.0) + EPS);
-                row_ab(&mut p, &mut names, Some((col, m_ab)));
-                row_ba(&mut p, &mut names, Some((col, m_ba)));
-                disjunctions.push(Disjunction {
-                    kind,
-                    first: OpId(a_end),
-                    second: OpId(b_start),
-                    col,
-                });
-            }
-        }
-    }
-
-    // Load cuts (valid inequalities that tighten the LP relaxation): the operations of one
-    // zone never overlap, nor do those of one robot, so their durations fit between the
-    // earliest start and the latest tail of the group:
-    // Σ dur_i <= cycle - min_i es_i - min_i tail_i.
-    let tail = |i: usize| w.horizon - w.lf[i];
-    let mut groups: Vec<(String, Vec<usize>, Origin)> = Vec::new();
-    for (z, zone) in cell.zones.iter().enumerate() {
-        let ops: Vec<usize> = (0..n)
-            .filter(|&i| cell.operations[i].zones.contains(&ZoneId(z)))
-            .collect();
-        groups.push((
-            format!("load[{}]", zone.name),
-            ops,
-            Origin::new("zone", zone.name.clone(), zone.span),
-        ));
-    }
-    for (r, robot) in cell.robots.iter().enumerate() {
-        let ops: Vec<usize> = (0..n)
-            .filter(|&i| cell.operations[i].robot == RobotId(r))
-            .collect();
-        groups.push((
-            format!("load[{}]", robot.name),
-            ops,
-            Origin::new("robot", robot.name.clone(), robot.span),
-        ));
-    }
-    for (name, ops, origin) in groups {
-        if ops.len() < 2 {
-            continue;
-        }
-        let head = ops.iter().map(|&i| w.es[i]).fold(f64::INFINITY, f64::min);
-        let foot = ops.iter().map(|&i| tail(i)).fold(f64::INFINITY, f64::min);
-        let mut terms: Vec<(ColId, f64)> = ops.iter().map(|&i| (dur[i], 1.0)).collect();
-        terms.push((cycle, -1.0));
-        let nm = names.unique(name);
-        p.add_row(nm, terms, Sense::Le, -(head + foot), origin);
-    }
-
-    // Cycle: cycle >= end of each task's last operation.
-    for task in &cell.tasks {
-        if let Some(&l) = task.ops.last() {
-            let nm = names.unique(format!("cycle[{}]", task.qualified_name()));
-            p.add_row(
-                nm,
-                [(cycle, 1.0), (start[l.0], -1.0), (dur[l.0], -1.0)],
-                Sense::Ge,
-                0.0,
-                Origin::new("task", task.qualified_name(), task.span),
-            );
-        }
-    }
-
-    let mut energy = vec![None; n];
-    let mut pwls = vec![None; n];
-    match goal {
-        Goal::MinCycle => p.add_objective(cycle, 1.0),
-        Goal::Energy { .. } => {
-            for i in 0..n {
-                let inp = &inputs.ops[i];
-                if let OpEnergy::Fixed { energy: e, .. } = inp.energy {
-                    p.add_offset(e);
-                    continue;
-                }
-                let hi = p.columns[dur[i].0].upper;
-                let s = pwl::samples(&inp.energy, dmin[i], hi);
-                let f = pwl::approximate(&s, cell.settings.pwl_tolerance);
-                if f.points.len() <= 1 {
-                    p.add_offset(f.points.first().map_or(0.0, |q| q.1));
-                    pwls[i] = Some(f);
-                    continue;
-                }
-                let lo_e = f.points.iter().map(|q| q.1).fold(f64::INFINITY, f64::min);
-                let hi_e = f
-                    .points
-                    .iter()
-                    .map(|q| q.1)
-                    .fold(f64::NEG_INFINITY, f64::max);
-                let e = p.add_column(
-                    names.unique(format!("energy[{}]", qn[i])),
-                    VarKind::Continuous,
-                    lo_e,
-                    hi_e,
-                    op_origin(i),
-                );
-                p.add_objective(e, 1.0);
-                if f.convex {
-                    for (k, (a, b)) in f.lines().into_iter().enumerate() {
-                        // energy - b dur >= a
-                        let nm = names.unique(format!("pwl[{}#{}]", qn[i], k + 1));
-                        p.add_row(nm, [(e, 1.0), (dur[i], -b)], Sense::Ge, a, op_origin(i));
-                    }
-                } else {
-                    incremental(&mut p, &mut names, &qn[i], &f, dur[i], e, op_origin(i));
-                }
-                energy[i] = Some(e);
-                pwls[i] = Some(f);
-            }
-            idle_objective(
-                cell, inputs, &mut p, &mut names, &start, &dur, cycle, &w, &dmin,
-            );
-        }
-    }
-
-    Ok(Compiled {
-        problem: p,
-        goal,
-        start,
-        dur,
-        energy,
-        cycle,
-        pwl: pwls,
-        windows: w,
-        disjunctions,
-        decided_pairs: decided,
-    })
-}
-
-/// Incremental (delta) formulation of a non-convex PWL: `d = x0 + Σ Δx_k δ_k`,
-/// `E = y0 + Σ Δy_k δ_k`, `δ_k ∈ [0, 1]`, and binaries `z_k` with `δ_{k+1} <= z_k <= δ_k`, so that
-/// a piece is used only when all earlier pieces are full.
-fn incremental(
-    p: &mut Problem,
-    names: &mut Names,
-    qn: &str,
-    f: &Pwl,
-    dur: ColId,
-    e: ColId,
-    origin: Origin,
-) {
-    let k = f.points.len() - 1;
-    let (x0, y0) = f.points[0];
-    let mut deltas = Vec::with_capacity(k);
-    for s in 0..k {
-        deltas.push(p.add_column(
-            names.unique(format!("seg[{qn}#{}]", s + 1)),
-            VarKind::Continuous,
-            0.0,
-            1.0,
-            origin.clone(),
-        ));
-    }
-    // A binary only where the slope decreases (a concave breakpoint); within a convex run the
-    // continuous order `seg_{k+1} <= seg_k` suffices, because any filling of a convex run costs
-    // at least the in-order filling (E >= PWL(d)), and the in-order filling is feasible.
-    let slopes: Vec<f64> = f
-        .points
-        .windows(2)
-        .map(|w| (w[1].1 - w[0].1) / (w[1].0 - w[0].0))
-        .collect();
-    let mut zs = Vec::with_capacity(k.saturating_sub(1));
-    for s in 0..k.saturating_sub(1) {
-        let concave = slopes[s + 1] < slopes[s] - 1e-9 * (1.0 + slopes[s].abs());
-        zs.push(if concave {
-            Some(p.add_column(
-                names.unique(format!("inc[{qn}#{}]", s + 1)),
-                VarKind::Binary,
-                0.0,
-                1.0,
-                origin.clone(),
-            ))
-        } else {
-            None
-        });
-    }
-    let mut td = vec![(dur, 1.0)];
-    let mut te = vec![(e, 1.0)];
-    for (w, &delta) in f.points.windows(2).zip(&deltas) {
-        let ((xa, ya), (xb, yb)) = (w[0], w[1]);
-        td.push((delta, -(xb - xa)));
-        te.push((delta, -(yb - ya)));
-    }
-    p.add_row(
-        names.unique(format!("pwl_d[{qn}]")),
-        td,
-        Sense::Eq,
-        x0,
-        origin.clone(),
-    );
-    p.add_row(
-        names.unique(format!("pwl_e[{qn}]")),
-        te,
-        Sense::Eq,
-        y0,
-        origin.clone(),
-    );
-    for (s, z) in zs.iter().enumerate() {
-        let Some(z) = *z else {
-            p.add_row(
-                names.unique(format!("inc_ord[{qn}#{}]", s + 1)),
-                [(deltas[s], 1.0), (deltas[s + 1], -1.0)],
-                Sense::Ge,
-                0.0,
-                origin.clone(),
-            );
-            continue;
         };
-        p.add_row(
-            names.unique(format!("inc_lo[{qn}#{}]", s + 1)),
-            [(z, 1.0), (deltas[s + 1], -1.0)],
-            Sense::Ge,
-            0.0,
-            origin.clone(),
-        );
-        p.add_row(
-            names.unique(format!("inc_hi[{qn}#{}]", s + 1)),
-            [(z, 1.0), (deltas[s], -1.0)],
-            Sense::Le,
-            0.0,
-            origin.clone(),
-        );
-    }
-}
-
-/// Holding power over idle time, and power-saving modes on idle intervals.
-#[allow(clippy::too_many_arguments)]
-fn idle_objective(
-    cell: &Cell,
-    inputs: &Inputs,
-    p: &mut Problem,
-    names: &mut Names,
-    start: &[ColId],
-    dur: &[ColId],
-    cycle: ColId,
-    w: &Windows,
-    dmin: &[f64],
-) {
-    for (r, robot) in cell.robots.iter().enumerate() {
-        let home = inputs.home_power.get(r).copied().unwrap_or(0.0);
-        let rid = RobotId(r);
-        let tasks: Vec<(usize, &crate::model::Task)> = cell
-            .tasks
-            .iter()
-            .enumerate()
-            .filter(|(_, t)| t.robot == rid && !t.ops.is_empty())
-            .collect();
-        // Idle at home: cycle - Σ_tasks (end of last - start of first).
-        p.add_objective(cycle, home);
-        for (_, t) in &tasks {
-            if let (Some(f), Some(l)) = (t.ops.first(), t.ops.last()) {
-                p.add_objective(start[l.0], -home);
-                p.add_objective(dur[l.0], -home);
-                p.add_objective(start[f.0], home);
-            }
-        }
-        // Idle inside a task, at the end pose of the operation before.
-        for (_, t) in &tasks {
-            for win in t.ops.windows(2) {
-                let (a, b) = (win[0].0, win[1].0);
-                let ph = inputs.ops[a].hold_power_end;
-                p.add_objective(start[b], ph);
-                p.add_objective(start[a], -ph);
-                p.add_objective(dur[a], -ph);
-            }
-        }
-        let modes: Vec<&crate::model::PowerMode> = robot.modes.iter().collect();
-        if modes.is_empty() {
-            continue;
-        }
-        let rname = &robot.name;
-        // Intra-task gaps.
-        for (_, t) in &tasks {
-            for win in t.ops.windows(2) {
-                let (a, b) = (win[0].0, win[1].0);
-                let ph = inputs.ops[a].hold_power_end;
-                let gmax = (w.lf[b] - dmin[b] - w.es[a] - dmin[a]).max(0.0);
-                let gap_terms = vec![(start[b], 1.0), (start[a], -1.0), (dur[a], -1.0)];
-                let label = format!(
-                    "{},{}",
-                    cell.operations[a].qualified_name(),
-                    cell.operations[b].name
-                );
-                mode_interval(
-                    p,
-                    names,
-                    &modes,
-                    ph,
-                    gmax,
-                    &label,
-                    rname,
-                    robot.span,
-                    vec![(gap_terms, 0.0)],
-                );
-            }
-        }
-        // Home intervals: the gap after each task to the next one (cyclically).
-        let k = tasks.len();
-        if k == 0 {
-            // The robot idles the whole cycle at home.
-            mode_interval(
-                p,
-                names,
-                &modes,
-                home,
-                w.horizon,
-                &format!("{rname}.home"),
-                rname,
-                robot.span,
-                vec![(vec![(cycle, 1.0)], 0.0)],
-            );
-            continue;
-        }
-        let first = |t: &crate::model::Task| t.ops.first().map_or(0, |o| o.0);
-        let last = |t: &crate::model::Task| t.ops.last().map_or(0, |o| o.0);
-        if k == 1 {
-            let t = tasks[0].1;
-            let (f, l) = (first(t), last(t));
-            let terms = vec![
-                (cycle, 1.0),
-                (start[l], -1.0),
-                (dur[l], -1.0),
-                (start[f], 1.0),
-            ];
-            mode_interval(
-                p,
-                names,
-                &modes,
-                home,
-                w.horizon,
-                &format!("{},home", t.qualified_name()),
-                rname,
-                robot.span,
-                vec![(terms, 0.0)],
-            );
-            continue;
-        }
-        // Cyclic successor binaries x[a>b] and "last task" binaries (see docs/scheduling.md).
-        let big = w.horizon + EPS;
-        let origin = Origin::new("robot", rname.clone(), robot.span);
-        let mut x = vec![vec![None; k]; k];
-        for a in 0..k {
-            for b in 0..k {
-                if a != b {
-                    let nm = names.unique(format!(
-                        "next[{},{}]",
-                        tasks[a].1.qualified_name(),
-                        tasks[b].1.qualified_name()
-                    ));
-                    x[a][b] = Some(p.add_column(nm, VarKind::Binary, 0.0, 1.0, origin.clone()));
+        let w = &self.f.w;
+        if ab {
+            let lhs = self.start[b.first] - self.end(a.last);
+            let row = match sigma {
+                Some(s) => {
+                    let m = round_up((w.lf[a.last] - w.es[b.first]).max(0.0) + EPS);
+                    lhs.geq(-m * (1.0 - s))
                 }
+                None => lhs.geq(0.0),
+            };
+            let name = format!("{tag}[{}]", then(&label, true));
+            self.out.row(name, row, origin.clone());
+        }
+        if ba {
+            let lhs = self.start[a.first] - self.end(b.last);
+            let row = match sigma {
+                Some(s) => {
+                    let m = round_up((w.lf[b.last] - w.es[a.first]).max(0.0) + EPS);
+                    lhs.geq(-m * s)
+                }
+                None => lhs.geq(0.0),
+            };
+            let name = format!("{tag}[{}]", then(&label, false));
+            self.out.row(name, row, origin);
+        }
+        if let Some(col) = sigma {
+            self.disjunctions.push(Disjunction {
+                kind,
+                first: OpId(a.last),
+                second: OpId(b.first),
+                col,
+            });
+        }
+        Ok(())
+    }
+
+    /// Load cuts, valid inequalities that tighten the LP relaxation: the operations of one zone
+    /// never overlap, nor do those of one robot, so their durations fit between the group's
+    /// earliest start and its latest tail: `Σ dur[i] - cycle <= -(min_i es_i + min_i tail_i)`.
+    fn load_cuts(&mut self) {
+        let (cell, w) = (self.f.cell, &self.f.w);
+        let n = cell.operations.len();
+        let mut groups: Vec<(String, Vec<usize>, Origin)> = Vec::new();
+        for (z, zone) in cell.zones.iter().enumerate() {
+            let ops = (0..n)
+                .filter(|&i| cell.operations[i].zones.contains(&ZoneId(z)))
+                .collect();
+            let origin = Origin::new("zone", zone.name.clone(), zone.span);
+            groups.push((format!("load[{}]", zone.name), ops, origin));
+        }
+        for (r, robot) in cell.robots.iter().enumerate() {
+            let ops = (0..n)
+                .filter(|&i| cell.operations[i].robot == RobotId(r))
+                .collect();
+            let origin = Origin::new("robot", robot.name.clone(), robot.span);
+            groups.push((format!("load[{}]", robot.name), ops, origin));
+        }
+        let tail = |i: usize| w.horizon - w.lf[i];
+        for (name, ops, origin) in groups {
+            if ops.len() < 2 {
+                continue;
+            }
+            let head = ops.iter().map(|&i| w.es[i]).fold(f64::INFINITY, f64::min);
+            let foot = ops.iter().map(|&i| tail(i)).fold(f64::INFINITY, f64::min);
+            let busy: Expr = ops.iter().map(|&i| self.dur[i]).sum();
+            self.out
+                .row(name, (busy - self.cycle).leq(-(head + foot)), origin);
+        }
+    }
+
+    /// The cycle: `cycle >= end[last op]` of every task.
+    fn cycle_rows(&mut self) {
+        for task in &self.f.cell.tasks {
+            if let Some(&l) = task.ops.last() {
+                let name = format!("cycle[{}]", task.qualified_name());
+                let origin = Origin::new("task", task.qualified_name(), task.span);
+                self.out.row(name, self.cycle.geq(self.end(l.0)), origin);
             }
         }
-        let lastv: Vec<ColId> = (0..k)
-            .map(|a| {
-                p.add_column(
-                    names.unique(format!("last[{}]", tasks[a].1.qualified_name())),
-                    VarKind::Binary,
-                    0.0,
-                    1.0,
-                    origin.clone(),
-                )
+    }
+
+    /// PWL energy (see [`super::pwl`]): each variable-duration operation's energy function
+    /// approximated to the cell's tolerance; its `energy[op]` in the objective, above every line
+    /// `a + b dur` of a convex function (`energy[op] - b dur[op] >= a`), or tied to `dur[op]` by
+    /// the incremental formulation of a non-convex one. Fixed energies and constant functions
+    /// are the objective's constant.
+    fn pwl_energy(&mut self) {
+        for i in 0..self.f.inputs.ops.len() {
+            let inp = &self.f.inputs.ops[i];
+            if let OpEnergy::Fixed { energy: e, .. } = inp.energy {
+                self.out.p.add_offset(e);
+                continue;
+            }
+            let hi = self.out.p.columns[self.dur[i].0].upper;
+            let s = pwl::samples(&inp.energy, self.f.dmin[i], hi);
+            let f = pwl::approximate(&s, self.f.cell.settings.pwl_tolerance);
+            if f.points.len() <= 1 {
+                self.out.p.add_offset(f.points.first().map_or(0.0, |q| q.1));
+                self.pwl[i] = Some(f);
+                continue;
+            }
+            let lo_e = f.points.iter().map(|q| q.1).fold(f64::INFINITY, f64::min);
+            let hi_e = (f.points.iter().map(|q| q.1)).fold(f64::NEG_INFINITY, f64::max);
+            let name = format!("energy[{}]", self.f.qn[i]);
+            let e = (self.out).column(name, VarKind::Continuous, lo_e, hi_e, self.f.op_origin(i));
+            self.out.p.add_objective(e, 1.0);
+            if f.convex {
+                for (k, (a, b)) in f.lines().into_iter().enumerate() {
+                    let name = format!("pwl[{}#{}]", self.f.qn[i], k + 1);
+                    let row = (e - b * self.dur[i]).geq(a);
+                    self.out.row(name, row, self.f.op_origin(i));
+                }
+            } else {
+                self.incremental(i, &f, e);
+            }
+            self.energy[i] = Some(e);
+            self.pwl[i] = Some(f);
+        }
+    }
+
+    /// Incremental (delta) formulation of operation `i`'s non-convex PWL `f` with epigraph
+    /// column `e`: `dur = x0 + Σ Δx_k δ_k`, `energy = y0 + Σ Δy_k δ_k`, `δ_k ∈ [0, 1]`, and binaries
+    /// `z_k` with `δ_{k+1} <= z_k <= δ_k`, so that a piece is used only when all earlier pieces
+    /// are full.
+    fn incremental(&mut self, i: usize, f: &Pwl, e: ColId) {
+        let (qn, origin, dur) = (&self.f.qn[i], self.f.op_origin(i), self.dur[i]);
+        let out = &mut self.out;
+        let k = f.points.len() - 1;
+        let (x0, y0) = f.points[0];
+        let deltas: Vec<ColId> = (0..k)
+            .map(|s| {
+                let name = format!("seg[{qn}#{}]", s + 1);
+                out.column(name, VarKind::Continuous, 0.0, 1.0, origin.clone())
             })
             .collect();
-        for a in 0..k {
-            let out: Vec<(ColId, f64)> = (0..k).filter_map(|b| x[a][b].map(|c| (c, 1.0))).collect();
-            p.add_row(
-                names.unique(format!("next_out[{}]", tasks[a].1.qualified_name())),
-                out,
-                Sense::Eq,
-                1.0,
-                origin.clone(),
-            );
-            let inn: Vec<(ColId, f64)> = (0..k).filter_map(|b| x[b][a].map(|c| (c, 1.0))).collect();
-            p.add_row(
-                names.unique(format!("next_in[{}]", tasks[a].1.qualified_name())),
-                inn,
-                Sense::Eq,
-                1.0,
-                origin.clone(),
-            );
-        }
-        p.add_row(
-            names.unique(format!("last[{rname}]")),
-            lastv.iter().map(|&c| (c, 1.0)),
-            Sense::Eq,
-            1.0,
+        // A binary only where the slope decreases (a concave breakpoint); within a convex run
+        // the continuous order `seg_{k+1} <= seg_k` suffices, because any filling of a convex run
+        // costs at least the in-order filling (E >= PWL(d)), and the in-order filling is
+        // feasible.
+        let slopes: Vec<f64> = (f.points.windows(2))
+            .map(|w| (w[1].1 - w[0].1) / (w[1].0 - w[0].0))
+            .collect();
+        let zs: Vec<Option<ColId>> = (0..k.saturating_sub(1))
+            .map(|s| {
+                let concave = slopes[s + 1] < slopes[s] - 1e-9 * (1.0 + slopes[s].abs());
+                concave.then(|| out.binary(format!("inc[{qn}#{}]", s + 1), origin.clone()))
+            })
+            .collect();
+        let pieces = || f.points.windows(2).zip(&deltas);
+        let dx: Expr = pieces().map(|(w, &d)| (w[1].0 - w[0].0) * d).sum();
+        let dy: Expr = pieces().map(|(w, &d)| (w[1].1 - w[0].1) * d).sum();
+        out.row(
+            format!("pwl_d[{qn}]"),
+            (dur - dx).equals(x0),
             origin.clone(),
         );
-        for a in 0..k {
-            for b in 0..k {
-                let Some(xab) = x[a][b] else { continue };
-                let (la, fb) = (last(tasks[a].1), first(tasks[b].1));
-                // Unless a is last, its successor starts after it ends:
-                // start_fb - start_la - dur_la + M(1 - x) + M last_a >= 0.
-                p.add_row(
-                    names.unique(format!(
-                        "next_t[{},{}]",
-                        tasks[a].1.qualified_name(),
-                        tasks[b].1.qualified_name()
-                    )),
-                    [
-                        (start[fb], 1.0),
-                        (start[la], -1.0),
-                        (dur[la], -1.0),
-                        (xab, -big),
-                        (lastv[a], big),
-                    ],
-                    Sense::Ge,
-                    -big,
-                    origin.clone(),
-                );
+        out.row(format!("pwl_e[{qn}]"), (e - dy).equals(y0), origin.clone());
+        for (s, z) in zs.iter().enumerate() {
+            let (this, next) = (deltas[s], deltas[s + 1]);
+            let Some(z) = *z else {
+                let name = format!("inc_ord[{qn}#{}]", s + 1);
+                out.row(name, this.geq(next), origin.clone());
+                continue;
+            };
+            out.row(
+                format!("inc_lo[{qn}#{}]", s + 1),
+                z.geq(next),
+                origin.clone(),
+            );
+            out.row(
+                format!("inc_hi[{qn}#{}]", s + 1),
+                z.leq(this),
+                origin.clone(),
+            );
+        }
+    }
+
+    /// Holding power idle at home: robot `r` is at home, at its home holding power, for
+    /// `cycle - Σ_tasks (end[last op] - start[first op])`.
+    fn idle_at_home(&mut self) {
+        for r in 0..self.f.cell.robots.len() {
+            let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
+            let busy: Expr = (self.f.tasks_of(r).into_iter())
+                .filter_map(|t| Some((t.ops.first()?.0, t.ops.last()?.0)))
+                .map(|(first, last)| self.end(last) - self.start[first])
+                .sum();
+            self.out.p.add_objective_expr(home * (self.cycle - busy));
+        }
+    }
+
+    /// Holding power between two operations of a task, at the end pose of the first:
+    /// `P_hold(a) (start[b] - end[a])`.
+    fn idle_in_tasks(&mut self) {
+        for r in 0..self.f.cell.robots.len() {
+            for t in self.f.tasks_of(r) {
+                for win in t.ops.windows(2) {
+                    let (a, b) = (win[0].0, win[1].0);
+                    let hold = self.f.inputs.ops[a].hold_power_end;
+                    let idle = self.start[b] - self.end(a);
+                    self.out.p.add_objective_expr(hold * idle);
+                }
             }
         }
+    }
+
+    /// Power-saving modes on every idle interval of a robot that has modes: between two
+    /// operations of a task, and at home between its tasks (see [`Builder::home_modes`]).
+    fn power_modes(&mut self) {
+        for r in 0..self.f.cell.robots.len() {
+            let robot = &self.f.cell.robots[r];
+            if robot.modes.is_empty() {
+                continue;
+            }
+            for t in self.f.tasks_of(r) {
+                for win in t.ops.windows(2) {
+                    let (a, b) = (win[0].0, win[1].0);
+                    let (w, dmin) = (&self.f.w, &self.f.dmin);
+                    let ops = &self.f.cell.operations;
+                    let interval = Interval {
+                        label: format!("{},{}", ops[a].qualified_name(), ops[b].name),
+                        hold: self.f.inputs.ops[a].hold_power_end,
+                        longest: (w.lf[b] - dmin[b] - w.es[a] - dmin[a]).max(0.0),
+                        bounds: vec![self.start[b] - self.end(a)],
+                    };
+                    mode_interval(&mut self.out, robot, interval);
+                }
+            }
+            self.home_modes(r);
+        }
+    }
+
+    /// Modes at home, robot `r`: with no task the whole cycle, with one task the gap from its
+    /// end to its start in the next cycle, with several the gap after each task to the next
+    /// one in a cyclic order the solver chooses ([`Builder::successors`]).
+    fn home_modes(&mut self, r: usize) {
+        let robot = &self.f.cell.robots[r];
+        let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
+        let tasks = self.f.tasks_of(r);
+        let first = |t: &Task| t.ops.first().map_or(0, |o| o.0);
+        let last = |t: &Task| t.ops.last().map_or(0, |o| o.0);
+        let (label, bounds) = match tasks.as_slice() {
+            // The robot idles the whole cycle at home.
+            [] => (format!("{}.home", robot.name), vec![Expr::from(self.cycle)]),
+            [t] => {
+                let gap = self.cycle - self.end(last(t)) + self.start[first(t)];
+                (format!("{},home", t.qualified_name()), vec![gap])
+            }
+            _ => return self.successors(r, &tasks),
+        };
+        let interval = Interval {
+            label,
+            hold: home,
+            longest: self.f.w.horizon,
+            bounds,
+        };
+        mode_interval(&mut self.out, robot, interval);
+    }
+
+    /// Cyclic successors of robot `r`'s tasks (two or more; see docs/scheduling.md): binaries
+    /// `next[a,b]` (b follows a) with one successor and one predecessor per task, and one
+    /// `last[a]` (a ends the cycle). Unless a is last, its successor starts after it ends:
+    /// `start[first b] - end[last a] + M (1 - next[a,b]) + M last[a] >= 0`; the home gap after
+    /// a is at most the time to its successor's start, in this cycle or (wrapping round) the
+    /// next: `gap <= start[first b] - end[last a] + M (1 - next[a,b]) + M last[a]` and
+    /// `gap <= cycle - end[last a] + start[first b] + M (1 - next[a,b])`.
+    fn successors(&mut self, r: usize, tasks: &[&Task]) {
+        let robot = &self.f.cell.robots[r];
+        let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
+        let (k, big) = (tasks.len(), self.f.w.horizon + EPS);
+        let origin = Origin::new("robot", robot.name.clone(), robot.span);
+        let names: Vec<String> = tasks.iter().map(|t| t.qualified_name()).collect();
+        let out = &mut self.out;
+        let next: Vec<Vec<Option<ColId>>> = (0..k)
+            .map(|a| {
+                (0..k)
+                    .map(|b| {
+                        (a != b).then(|| {
+                            out.binary(format!("next[{},{}]", names[a], names[b]), origin.clone())
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        let is_last: Vec<ColId> = (0..k)
+            .map(|a| out.binary(format!("last[{}]", names[a]), origin.clone()))
+            .collect();
         for a in 0..k {
-            let la = last(tasks[a].1);
+            let outs: Expr = (0..k).filter_map(|b| next[a][b]).sum();
+            let ins: Expr = (0..k).filter_map(|b| next[b][a]).sum();
+            out.row(
+                format!("next_out[{}]", names[a]),
+                outs.equals(1.0),
+                origin.clone(),
+            );
+            out.row(
+                format!("next_in[{}]", names[a]),
+                ins.equals(1.0),
+                origin.clone(),
+            );
+        }
+        let lasts: Expr = is_last.iter().copied().sum();
+        out.row(
+            format!("last[{}]", robot.name),
+            lasts.equals(1.0),
+            origin.clone(),
+        );
+        let first = |a: usize| tasks[a].ops.first().map_or(0, |o| o.0);
+        let end_of = |a: usize| {
+            let l = tasks[a].ops.last().map_or(0, |o| o.0);
+            self.start[l] + self.dur[l]
+        };
+        // The home gap after a, towards its successor b, unless a is last.
+        let towards = |a: usize, b: usize, x: ColId| {
+            self.start[first(b)] - end_of(a) + big * (1.0 - x) + big * is_last[a]
+        };
+        let mut intervals = Vec::with_capacity(k);
+        for a in 0..k {
             let mut bounds = Vec::new();
             for b in 0..k {
-                let Some(xab) = x[a][b] else { continue };
-                let fb = first(tasks[b].1);
-                // gap <= start_fb - end_la + M(1 - x_ab) + M last_a
-                bounds.push((
-                    vec![
-                        (start[fb], 1.0),
-                        (start[la], -1.0),
-                        (dur[la], -1.0),
-                        (xab, -big),
-                        (lastv[a], big),
-                    ],
-                    big,
-                ));
-                // gap <= cycle - end_la + start_fb + M(1 - x_ab)   (wrap-around)
-                bounds.push((
-                    vec![
-                        (cycle, 1.0),
-                        (start[la], -1.0),
-                        (dur[la], -1.0),
-                        (start[fb], 1.0),
-                        (xab, -big),
-                    ],
-                    big,
-                ));
+                let Some(x) = next[a][b] else { continue };
+                let name = format!("next_t[{},{}]", names[a], names[b]);
+                self.out
+                    .row(name, towards(a, b, x).geq(0.0), origin.clone());
+                let wrap = self.cycle - end_of(a) + self.start[first(b)] + big * (1.0 - x);
+                bounds.extend([towards(a, b, x), wrap]);
             }
-            mode_interval(
-                p,
-                names,
-                &modes,
-                home,
-                w.horizon,
-                &format!("{},next", tasks[a].1.qualified_name()),
-                rname,
-                robot.span,
+            intervals.push(Interval {
+                label: format!("{},next", names[a]),
+                hold: home,
+                longest: self.f.w.horizon,
                 bounds,
-            );
+            });
+        }
+        for interval in intervals {
+            mode_interval(&mut self.out, robot, interval);
         }
     }
 }
 
-/// Modes on one idle interval of length `g`, held at power `ph` otherwise. Each entry
-/// `(terms, c)` of `bounds` is an upper bound `g <= Σ terms + c`, written `Σ w_m - Σ terms <= c`.
-#[allow(clippy::too_many_arguments)]
-fn mode_interval(
-    p: &mut Problem,
-    names: &mut Names,
-    modes: &[&crate::model::PowerMode],
-    ph: f64,
-    gmax: f64,
-    label: &str,
-    robot: &str,
-    span: Span,
-    bounds: Vec<(Vec<(ColId, f64)>, f64)>,
-) {
-    let useful: Vec<&&crate::model::PowerMode> = modes
-        .iter()
-        .filter(|m| m.power < ph && m.min_idle <= gmax + EPS)
+/// One idle interval of a robot, for its power-saving modes.
+struct Interval {
+    /// `R1.t,home`, `R1.a,b`, ... for the names of its columns and rows.
+    label: String,
+    /// Holding power when no mode is used, W.
+    hold: f64,
+    /// The longest the interval can be, s.
+    longest: f64,
+    /// Upper bounds on its length: `gap <= bound` for each.
+    bounds: Vec<Expr>,
+}
+
+/// Power-saving modes on one idle interval (a mode is worth having only below the holding
+/// power, and only where the interval can reach its minimum idle time): per mode `m` a binary
+/// `mode[m]` and its time `mode_t[m]`, with `min_idle_m mode[m] <= mode_t[m] <= longest mode[m]`,
+/// at most one mode, `Σ_m mode_t[m] <= bound` for every bound on the gap, and the saving
+/// `(P_hold - P_m) mode_t[m]` off the objective.
+fn mode_interval(out: &mut Named, robot: &Robot, iv: Interval) {
+    let (label, longest) = (&iv.label, iv.longest + EPS);
+    let useful: Vec<&PowerMode> = (robot.modes.iter())
+        .filter(|m| m.power < iv.hold && m.min_idle <= longest)
         .collect();
     if useful.is_empty() {
         return;
     }
-    let mut ws = Vec::new();
-    let mut ys = Vec::new();
-    for m in &useful {
-        let origin = Origin::new("mode", format!("{robot}.{}", m.name), m.span);
-        let wcol = p.add_column(
-            names.unique(format!("mode_t[{label}:{}]", m.name)),
-            VarKind::Continuous,
-            0.0,
-            gmax + EPS,
-            origin.clone(),
-        );
-        let ycol = p.add_column(
-            names.unique(format!("mode[{label}:{}]", m.name)),
-            VarKind::Binary,
-            0.0,
-            1.0,
-            origin.clone(),
-        );
-        // The saving against holding: (ph - power) per second in the mode.
-        p.add_objective(wcol, -(ph - m.power));
-        p.add_row(
-            names.unique(format!("mode_on[{label}:{}]", m.name)),
-            [(wcol, 1.0), (ycol, -(gmax + EPS))],
-            Sense::Le,
-            0.0,
-            origin.clone(),
-        );
-        p.add_row(
-            names.unique(format!("mode_min[{label}:{}]", m.name)),
-            [(wcol, 1.0), (ycol, -m.min_idle)],
-            Sense::Ge,
-            0.0,
+    let mut times = Vec::new();
+    let mut ons = Vec::new();
+    for m in useful {
+        let origin = Origin::new("mode", format!("{}.{}", robot.name, m.name), m.span);
+        let name = format!("mode_t[{label}:{}]", m.name);
+        let t = out.column(name, VarKind::Continuous, 0.0, longest, origin.clone());
+        let on = out.binary(format!("mode[{label}:{}]", m.name), origin.clone());
+        // The saving against holding: (hold - power) per second in the mode.
+        out.p.add_objective(t, -(iv.hold - m.power));
+        let name = format!("mode_on[{label}:{}]", m.name);
+        out.row(name, t.leq(longest * on), origin.clone());
+        out.row(
+            format!("mode_min[{label}:{}]", m.name),
+            t.geq(m.min_idle * on),
             origin,
         );
-        ws.push(wcol);
-        ys.push(ycol);
+        times.push(t);
+        ons.push(on);
     }
-    let origin = Origin::new("robot", robot.to_string(), span);
-    if ys.len() > 1 {
-        p.add_row(
-            names.unique(format!("mode_one[{label}]")),
-            ys.iter().map(|&c| (c, 1.0)),
-            Sense::Le,
-            1.0,
-            origin.clone(),
-        );
+    let origin = Origin::new("robot", robot.name.clone(), robot.span);
+    if ons.len() > 1 {
+        let one: Expr = ons.iter().copied().sum();
+        out.row(format!("mode_one[{label}]"), one.leq(1.0), origin.clone());
     }
-    for (k, (terms, c)) in bounds.into_iter().enumerate() {
-        let mut t: Vec<(ColId, f64)> = ws.iter().map(|&c| (c, 1.0)).collect();
-        t.extend(terms.into_iter().map(|(col, a)| (col, -a)));
-        p.add_row(
-            names.unique(format!("mode_gap[{label}#{}]", k + 1)),
-            t,
-            Sense::Le,
-            c,
+    for (k, bound) in iv.bounds.into_iter().enumerate() {
+        let total: Expr = times.iter().copied().sum();
+        out.row(
+            format!("mode_gap[{label}#{}]", k + 1),
+            total.leq(bound),
             origin.clone(),
         );
     }
