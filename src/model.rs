@@ -131,7 +131,8 @@ pub enum CycleBound {
 }
 
 /// Time-scaling strategy (paper section II).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Scaling {
     /// Energy-optimal dynamic time scaling by DP.
     Dynamic,
@@ -139,6 +140,17 @@ pub enum Scaling {
     Linear,
     /// Durations fixed at the time-optimal T0.
     None,
+}
+
+impl Scaling {
+    /// Lower-case name, as the language, reports and JSON write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scaling::Dynamic => "dynamic",
+            Scaling::Linear => "linear",
+            Scaling::None => "none",
+        }
+    }
 }
 
 /// How negative (regenerated) motor power is counted.

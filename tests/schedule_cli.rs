@@ -4,6 +4,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use cellc::milp::SolveStatus;
+use cellc::model::Scaling;
+use cellc::report::json::{self, OpKind, Results};
+
 fn cellc() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_cellc"));
     c.env("NO_COLOR", "1");
@@ -22,13 +26,22 @@ fn tmp(name: &str) -> PathBuf {
     d
 }
 
-fn json(out: &std::process::Output) -> serde_json::Value {
+/// The JSON document on stdout, read with the schema's own types.
+fn json<T: serde::de::DeserializeOwned>(out: &std::process::Output) -> T {
     assert!(
         out.status.success(),
         "stderr: {}",
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+/// `results.json` on stdout; also checks that it is written exactly as the types serialise
+/// (sorted keys, one float format).
+fn results(out: &std::process::Output) -> Results {
+    let r: Results = json(out);
+    assert_eq!(json::to_text(&r).as_bytes(), out.stdout.as_slice());
+    r
 }
 
 /// Examples that load (`cellc check` passes); a broken example is the front end's failure, and
@@ -48,10 +61,6 @@ fn loads(path: &Path) -> bool {
     ok
 }
 
-fn f(v: &serde_json::Value) -> f64 {
-    v.as_f64().expect("number")
-}
-
 #[test]
 fn solve_json_is_checked_and_energies_match_the_given_functions() {
     let out = cellc()
@@ -59,22 +68,22 @@ fn solve_json_is_checked_and_energies_match_the_given_functions() {
         .arg(cell("press-given.cell"))
         .output()
         .unwrap();
-    let r = json(&out);
-    assert_eq!(r["schema"], "cellc-results/1");
-    assert_eq!(r["solver"]["status"], "optimal");
-    assert_eq!(r["check"]["ok"], true);
-    let min = f(&r["cycle"]["minimum_s"]);
-    let bound = f(&r["cycle"]["bound_s"]);
+    let r = results(&out);
+    assert_eq!(r.schema, json::SCHEMA);
+    assert_eq!(r.solver.status, SolveStatus::Optimal);
+    assert!(r.check.ok);
+    let min = r.cycle.minimum_s.0;
+    let bound = r.cycle.bound_s.0;
     assert!((bound - 1.2 * min).abs() < 1e-6 * bound, "120% min");
-    assert!(f(&r["cycle"]["time_s"]) <= bound + 1e-6);
+    assert!(r.cycle.time_s.0 <= bound + 1e-6);
     // Every operation's energy, recomputed here from the formulas in the file.
-    let ops = r["operations"].as_array().unwrap();
+    let ops = &r.operations;
     let table = [(1.0, 80.0), (1.5, 52.0), (2.0, 40.0), (3.0, 35.0)];
     let mut sum = 0.0;
     for op in ops {
-        let d = f(&op["duration_s"]);
-        let e = f(&op["energy_J"]);
-        let expected = match op["name"].as_str().unwrap() {
+        let d = op.duration_s.0;
+        let e = op.energy_j.0;
+        let expected = match op.name.as_str() {
             "loader.reach" => 200.0 / d + 2.0 * d * d,
             "loader.insert" => {
                 let k = table.windows(2).find(|w| d <= w[1].0 + 1e-12).unwrap();
@@ -93,24 +102,24 @@ fn solve_json_is_checked_and_energies_match_the_given_functions() {
         assert!(
             (e - expected).abs() < 1e-6 * expected,
             "{}: {e} vs {expected}",
-            op["name"]
+            op.name
         );
         // Chords lie above convex functions: the MILP never undercounts.
-        assert!(f(&op["energy_milp_J"]) >= e - 1e-6);
+        assert!(op.energy_milp_j.0 >= e - 1e-6);
         sum += e;
     }
     // Given energy functions and hold steps have no pose, so idle costs nothing here.
-    assert!((f(&r["energy"]["operations_J"]) - sum).abs() < 1e-6);
-    assert!((f(&r["energy"]["total_J"]) - sum).abs() < 1e-6);
-    let rel = f(&r["pwl"]["worst_error_rel"]);
+    assert!((r.energy.operations_j.0 - sum).abs() < 1e-6);
+    assert!((r.energy.total_j.0 - sum).abs() < 1e-6);
+    let rel = r.pwl.worst_error_rel.0;
     assert!(rel <= 0.001 + 1e-9, "PWL tolerance 0.1 %: {rel}");
     // Precedence `welder.weld after loader.load + 0.5 s`, checked here from the JSON too.
-    let get = |n: &str| ops.iter().find(|o| o["name"] == n).unwrap();
-    assert!(
-        f(&get("welder.approach")["start_s"]) >= f(&get("loader.retract")["end_s"]) + 0.5 - 1e-6
-    );
+    let get = |n: &str| ops.iter().find(|o| o.name == n).unwrap();
+    assert!(get("welder.approach").start_s.0 >= get("loader.retract").end_s.0 + 0.5 - 1e-6);
     // Savings against no scaling are never negative (no scaling is a feasible choice).
-    assert!(f(&r["baseline"]["savings_J"]) >= -1e-6);
+    let baseline = r.baseline.expect("a baseline for dynamic scaling");
+    assert_eq!(baseline.scaling, Scaling::None);
+    assert!(baseline.savings_j.0 >= -1e-6);
 }
 
 #[test]
@@ -175,16 +184,14 @@ fn cycle_on_the_command_line_overrides_the_file() {
         .arg(cell("too-short.cell"))
         .output()
         .unwrap();
-    let r = json(&out);
-    assert!((f(&r["cycle"]["bound_s"]) - 12.0).abs() < 1e-9);
-    assert!((f(&r["cycle"]["minimum_s"]) - 9.2).abs() < 1e-6);
+    let r = results(&out);
+    assert!((r.cycle.bound_s.0 - 12.0).abs() < 1e-9);
+    assert!((r.cycle.minimum_s.0 - 9.2).abs() < 1e-6);
     // At 12 s the press holds 3 s of fixed work; insert and weld share the other 9 s:
     // min 40/d1 + 90/d2 with d1 + d2 <= 9 gives (sqrt 40 + sqrt 90)^2 / 9 = 250/9 (Lagrange).
-    let ops = r["operations"].as_array().unwrap();
-    let motion: f64 = ops
-        .iter()
-        .filter(|o| o["kind"] == "given")
-        .map(|o| f(&o["energy_J"]))
+    let motion: f64 = (r.operations.iter())
+        .filter(|o| o.kind == OpKind::Given)
+        .map(|o| o.energy_j.0)
         .sum();
     let exact = (40f64.sqrt() + 90f64.sqrt()).powi(2) / 9.0;
     assert!(
@@ -200,12 +207,12 @@ fn nonconvex_cell_finds_the_best_breakpoint() {
         .arg(cell("nonconvex.cell"))
         .output()
         .unwrap();
-    let r = json(&out);
-    let op = &r["operations"][0];
+    let r = results(&out);
+    let op = &r.operations[0];
     // Given energy functions carry no holding power, so the best duration is the table's
     // least value, 3 J at 2 s (slopes -7, +3, -0.5: a local minimum at 4 s of 5.5 J too).
-    assert!((f(&op["duration_s"]) - 2.0).abs() < 1e-6, "{op}");
-    assert!((f(&op["energy_J"]) - 3.0).abs() < 1e-6);
+    assert!((op.duration_s.0 - 2.0).abs() < 1e-6, "{op:?}");
+    assert!((op.energy_j.0 - 3.0).abs() < 1e-6);
 }
 
 #[test]
@@ -276,19 +283,26 @@ fn sweep_is_monotone_without_holding_power_and_writes_the_plot() {
         .arg(&d)
         .output()
         .unwrap();
-    let r = json(&out);
-    let pts = r["points"].as_array().unwrap();
+    let r: json::Sweep = json(&out);
+    assert_eq!(r.schema, json::SWEEP_SCHEMA);
+    assert_eq!(json::to_text(&r).as_bytes(), out.stdout.as_slice());
+    let pts = &r.points;
     assert_eq!(pts.len(), 4);
-    for s in ["none", "linear", "dynamic"] {
-        let e: Vec<f64> = pts.iter().map(|p| f(&p["energy_J"][s])).collect();
+    let energy = |p: &json::SweepPoint, s: Scaling| p.energy_j.get(s).expect("solved").0;
+    for s in [Scaling::None, Scaling::Linear, Scaling::Dynamic] {
+        assert!(
+            pts.iter()
+                .all(|p| { *p.status.get(s) == json::SweepStatus::Solved(SolveStatus::Optimal) })
+        );
+        let e: Vec<f64> = pts.iter().map(|p| energy(p, s)).collect();
         for w in e.windows(2) {
             // More cycle time never costs more where holding power is zero (within the PWL
             // tolerance, since the true energy is evaluated at PWL-optimal durations).
-            assert!(w[1] <= w[0] * (1.0 + 1e-3) + 1e-9, "{s}: {e:?}");
+            assert!(w[1] <= w[0] * (1.0 + 1e-3) + 1e-9, "{s:?}: {e:?}");
         }
     }
     // No scaling fixes the given durations at their shortest: energy independent of the bound.
-    let none: Vec<f64> = pts.iter().map(|p| f(&p["energy_J"]["none"])).collect();
+    let none: Vec<f64> = pts.iter().map(|p| energy(p, Scaling::None)).collect();
     assert!(none.iter().all(|&x| (x - none[0]).abs() < 1e-9));
     let svg = std::fs::read_to_string(d.join("sweep.svg")).unwrap();
     assert!(svg.matches("<path").count() == 3 && svg.contains("dynamic scaling"));
@@ -316,23 +330,21 @@ fn checker_passes_on_every_example() {
                 .arg(path)
                 .output()
                 .unwrap();
-            let r = json(&out);
-            assert_eq!(r["check"]["ok"], true, "{}: {}", path.display(), r["check"]);
-            assert!(r["check"]["violations"].as_array().unwrap().is_empty());
+            let r = results(&out);
+            assert!(r.check.ok, "{}: {:?}", path.display(), r.check);
+            assert!(r.check.violations.is_empty());
             // The MILP objective and the energy recomputed from the true functions differ by no
             // more than the PWL tolerance allows (0.5 % per function by default).
-            let (obj, e) = (
-                f(&r["energy"]["milp_objective_J"]),
-                f(&r["energy"]["total_J"]),
-            );
+            let (obj, e) = (r.energy.milp_objective_j.0, r.energy.total_j.0);
             assert!(
                 (obj - e).abs() <= 0.005 * e.abs() + 1e-6,
                 "{}: {obj} vs {e}",
                 path.display()
             );
-            assert!(f(&r["cycle"]["time_s"]) <= f(&r["cycle"]["bound_s"]) + 1e-6);
+            assert!(r.cycle.time_s.0 <= r.cycle.bound_s.0 + 1e-6);
             // Dynamic scaling never costs more than no scaling at the same bound.
-            assert!(f(&r["baseline"]["savings_J"]) >= -0.005 * e.abs());
+            let savings = r.baseline.as_ref().map_or(0.0, |b| b.savings_j.0);
+            assert!(savings >= -0.005 * e.abs());
         }
     );
 }
@@ -377,12 +389,12 @@ fn solve_out_writes_a_trajectory_per_motion_at_its_scheduled_duration() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let r: serde_json::Value =
+    let r: Results =
         serde_json::from_str(&std::fs::read_to_string(d.join("results.json")).unwrap()).unwrap();
     let mut motions = 0;
-    for op in r["operations"].as_array().unwrap() {
-        let path = d.join(format!("trajectory-{}.csv", op["name"].as_str().unwrap()));
-        if op["kind"] != "move" {
+    for op in &r.operations {
+        let path = d.join(format!("trajectory-{}.csv", op.name));
+        if op.kind != OpKind::Move {
             assert!(!path.exists(), "{}", path.display());
             continue;
         }
@@ -400,9 +412,9 @@ fn solve_out_writes_a_trajectory_per_motion_at_its_scheduled_duration() {
             .unwrap();
         // The traced motion lasts the scheduled duration (the CSV's 6-decimal time column).
         assert!(
-            (last_t - f(&op["duration_s"])).abs() < 2e-6,
+            (last_t - op.duration_s.0).abs() < 2e-6,
             "{}: {last_t}",
-            op["name"]
+            op.name
         );
     }
     assert!(motions > 0);
@@ -438,5 +450,5 @@ fn a_highs_option_the_solver_rejects_is_an_error_naming_it() {
         .env("CELLC_LNS", "0")
         .output()
         .expect("run cellc");
-    assert_eq!(json(&out)["solver"]["status"], "optimal");
+    assert_eq!(results(&out).solver.status, SolveStatus::Optimal);
 }

@@ -287,7 +287,7 @@ pub fn table(cell: &Cell, s: &Schedule, scaling: Scaling, baseline: Option<&Sche
         cell.robots.len(),
         cell.operations.len(),
         cell.zones.len(),
-        json::scaling_name(scaling)
+        scaling.name()
     );
     let _ = writeln!(
         o,
@@ -464,7 +464,7 @@ pub fn run(args: &Args) -> CmdResult {
     let s = solve_file(args)?;
     let (cell, sched) = (&s.cell, &s.schedule);
     let doc = json::results(cell, sched, s.scaling, s.baseline.as_ref());
-    let text = serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n";
+    let text = json::to_text(&doc);
     if args.json {
         print!("{text}");
     } else {
@@ -483,7 +483,7 @@ pub fn run(args: &Args) -> CmdResult {
         let title = format!(
             "{}: scaling {}, cycle {:.3} s (bound {:.3} s), {:.1} J",
             cell.name,
-            json::scaling_name(s.scaling),
+            s.scaling.name(),
             sched.cycle,
             sched.bound,
             sched.check.energy.total

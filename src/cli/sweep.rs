@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use super::solve::{SolverArgs, inputs, motion_curves, sched_err};
 use super::{CliError, CmdResult};
 use crate::model::Scaling;
-use crate::report::json::scaling_name;
+use crate::report::json::{self, Num, PerScaling, SweepStatus};
 use crate::report::plot::{Dash, LineChart, Series};
 use crate::report::write_atomic;
 use crate::schedule;
@@ -61,7 +61,7 @@ pub struct Point {
     /// True energy per scaling (none, linear, dynamic), J; `None` when it did not solve.
     pub energy: [Option<f64>; 3],
     /// Solver status per scaling.
-    pub status: [&'static str; 3],
+    pub status: [SweepStatus; 3],
 }
 
 /// The three scalings in the sweep's column order.
@@ -92,18 +92,20 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
         let ratio = from + step * k as f64;
         let bound = ratio * mc.seconds;
         let mut energy = [None; 3];
-        let mut status = ["error"; 3];
+        let mut status = [SweepStatus::Infeasible; 3];
         for (j, inp) in inps.iter().enumerate() {
             match schedule::solve_at(&cell, inp, bound, &mc, &opts) {
                 Ok(s) => {
                     energy[j] = Some(s.check.energy.total);
                     status[j] = if s.check.ok() {
-                        s.status.as_str()
+                        SweepStatus::Solved(s.status)
                     } else {
-                        "check_failed"
+                        SweepStatus::CheckFailed
                     };
                 }
-                Err(schedule::ScheduleError::BelowMinimum { .. }) => status[j] = "infeasible",
+                Err(schedule::ScheduleError::BelowMinimum { .. }) => {
+                    status[j] = SweepStatus::Infeasible
+                }
                 Err(e) => return Err(sched_err(&cell, &e)),
             }
             bar.inc(1);
@@ -131,7 +133,7 @@ pub fn plot_svg(title: &str, points: &[Point]) -> String {
         .iter()
         .enumerate()
         .map(|(j, &s)| Series {
-            name: format!("{} scaling", scaling_name(s)),
+            name: format!("{} scaling", s.name()),
             points: points
                 .iter()
                 .map(|p| (p.bound, p.energy[j].unwrap_or(f64::NAN)))
@@ -147,6 +149,32 @@ pub fn plot_svg(title: &str, points: &[Point]) -> String {
         log_y: false,
     }
     .to_svg()
+}
+
+/// The sweep as `sweep.json`.
+pub fn document(cell: &str, minimum: f64, points: &[Point]) -> json::Sweep {
+    json::Sweep {
+        cell: cell.to_string(),
+        minimum_s: Num(minimum),
+        points: (points.iter())
+            .map(|p| json::SweepPoint {
+                bound_s: Num(p.bound),
+                energy_j: per_scaling(p.energy.map(|e| e.map(Num))),
+                ratio: Num(p.ratio),
+                status: per_scaling(p.status),
+            })
+            .collect(),
+        schema: json::SWEEP_SCHEMA.to_string(),
+    }
+}
+
+/// Values in [`SCALINGS`] order, per scaling.
+fn per_scaling<T: Copy>(v: [T; 3]) -> PerScaling<T> {
+    PerScaling {
+        none: v[0],
+        linear: v[1],
+        dynamic: v[2],
+    }
 }
 
 /// Runs the command.
@@ -180,18 +208,7 @@ pub fn run(args: &Args) -> CmdResult {
             sav(p.energy[2])
         );
     }
-    let doc = serde_json::json!({
-        "schema": "cellc-sweep/1",
-        "cell": cell.name,
-        "minimum_s": min,
-        "points": points.iter().map(|p| serde_json::json!({
-            "ratio": p.ratio,
-            "bound_s": p.bound,
-            "energy_J": SCALINGS.iter().zip(&p.energy).map(|(s, e)| (scaling_name(*s).to_string(), serde_json::json!(e))).collect::<serde_json::Map<_, _>>(),
-            "status": SCALINGS.iter().zip(&p.status).map(|(s, st)| (scaling_name(*s).to_string(), serde_json::json!(st))).collect::<serde_json::Map<_, _>>(),
-        })).collect::<Vec<_>>(),
-    });
-    let json_text = serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n";
+    let json_text = json::to_text(&document(&cell.name, min, &points));
     if args.json {
         print!("{json_text}");
     } else {

@@ -92,6 +92,16 @@ pub enum Limit {
 }
 
 impl Limit {
+    /// Every limit.
+    pub const ALL: [Limit; 6] = [
+        Limit::Time,
+        Limit::Nodes,
+        Limit::Iterations,
+        Limit::Memory,
+        Limit::Interrupt,
+        Limit::Objective,
+    ];
+
     /// Lower-case name used in reports and JSON.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -144,6 +154,20 @@ impl SolveStatus {
         }
     }
 
+    /// The status named `name` (see [`SolveStatus::as_str`]).
+    pub fn from_name(name: &str) -> Option<SolveStatus> {
+        let fixed = [
+            SolveStatus::Optimal,
+            SolveStatus::Infeasible,
+            SolveStatus::Unbounded,
+            SolveStatus::Error,
+        ];
+        let limits = Limit::ALL
+            .into_iter()
+            .flat_map(|l| [SolveStatus::Stopped(l), SolveStatus::StoppedNoSolution(l)]);
+        fixed.into_iter().chain(limits).find(|s| s.as_str() == name)
+    }
+
     /// True when [`MilpSolution::values`] holds a feasible point.
     pub fn has_solution(self) -> bool {
         matches!(self, SolveStatus::Optimal | SolveStatus::Stopped(_))
@@ -172,6 +196,22 @@ impl SolveStatus {
         } else {
             SolveStatus::StoppedNoSolution(limit)
         }
+    }
+}
+
+/// Written as its name ([`SolveStatus::as_str`]).
+impl serde::Serialize for SolveStatus {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+/// Read from its name ([`SolveStatus::from_name`]).
+impl<'de> serde::Deserialize<'de> for SolveStatus {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        SolveStatus::from_name(&name)
+            .ok_or_else(|| serde::de::Error::custom(format!("unknown solver status `{name}`")))
     }
 }
 
