@@ -117,9 +117,10 @@ pub const UNITS: &[(&str, f64, Dim)] = &[
 ];
 
 /// Why a unit expression is not valid.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum UnitError {
     /// A symbol that is not in [`UNITS`]; `at` is its byte offset in the expression.
+    #[error("unknown unit `{name}`")]
     Unknown {
         /// The symbol.
         name: String,
@@ -129,24 +130,14 @@ pub enum UnitError {
         suggestion: Option<&'static str>,
     },
     /// `%` combined with other units.
+    #[error("`%` cannot be combined with other units")]
     PercentInProduct,
     /// An exponent that is not a small integer.
+    #[error("a unit exponent must be an integer from -9 to 9")]
     BadExponent {
         /// Byte offset in the expression.
         at: usize,
     },
-}
-
-impl fmt::Display for UnitError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            UnitError::Unknown { name, .. } => write!(f, "unknown unit `{name}`"),
-            UnitError::PercentInProduct => write!(f, "`%` cannot be combined with other units"),
-            UnitError::BadExponent { .. } => {
-                write!(f, "a unit exponent must be an integer from -9 to 9")
-            }
-        }
-    }
 }
 
 /// Parses a unit expression: symbols joined by `*` and `/`, each with an optional integer

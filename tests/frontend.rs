@@ -6,7 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use cellc::diagnostic;
-use cellc::lower::{load_file, load_str};
+use cellc::lower::error::{Duplicated, NameKind};
+use cellc::lower::{Error, load_file, load_str};
 use cellc::model::{
     CycleBound, EnergyFunction, Node, OperationKind, Path as MPath, PerJoint, PwlTolerance,
     RobotSource, Scaling,
@@ -25,7 +26,9 @@ fn relative(path: &Path) -> PathBuf {
     path.strip_prefix(root).unwrap_or(path).to_path_buf()
 }
 
-/// The expectation in a fixture's first line: `// expect: valid` or `// expect: error: TEXT`.
+/// The expectation in a fixture's first line: `// expect: valid`, `// expect: error[KIND]` or
+/// `// expect: warning[KIND]`, KIND the kind of the first error or warning
+/// (`lower::Error::kind`).
 fn expectation(path: &Path) -> Option<String> {
     let bytes = std::fs::read(path).ok()?;
     let text = String::from_utf8_lossy(&bytes);
@@ -66,13 +69,7 @@ fn valid_fixtures() {
                     );
                     insta::assert_snapshot!(cellc::cli::check::summary(&cell));
                 }
-                Err((sources, diags)) => {
-                    panic!(
-                        "{} should be valid:\n{}",
-                        rel.display(),
-                        diagnostic::render(&sources, &diags)
-                    )
-                }
+                Err(f) => panic!("{} should be valid:\n{}", rel.display(), f.render()),
             }
         });
     });
@@ -84,31 +81,31 @@ fn invalid_fixtures() {
         insta::glob!("fixtures/invalid/*.cell", |path| {
             let rel = relative(path);
             let expect = expectation(path).unwrap_or_default();
-            let wanted = expect
-                .strip_prefix("error: ")
-                .unwrap_or_else(|| panic!("{}: no `// expect: error: …` header", rel.display()));
-            let (sources, diags) = match load_file(&rel) {
+            let wanted = kind_of(&expect, "error")
+                .unwrap_or_else(|| panic!("{}: no `// expect: error[KIND]` header", rel.display()));
+            let f = match load_file(&rel) {
                 Ok(_) => panic!("{} should be invalid", rel.display()),
                 Err(e) => e,
             };
-            let first = diags.iter().find(|d| d.is_error()).expect("an error");
-            assert!(
-                first.message.contains(wanted),
-                "{}: first error is `{}`, expected it to contain `{wanted}`",
-                rel.display(),
-                first.message
+            let first = f.errors.first().expect("an error");
+            assert_eq!(
+                first.kind(),
+                wanted,
+                "{}: first error is `{first}`",
+                rel.display()
             );
+            let diags = f.diagnostics();
             for d in &diags {
                 if let Some((span, _)) = &d.primary {
                     assert!(
-                        sources.get(span.file).is_some(),
+                        f.sources.get(span.file).is_some(),
                         "span into an unknown file"
                     );
                 }
             }
             let source =
                 String::from_utf8_lossy(&std::fs::read(path).unwrap_or_default()).into_owned();
-            let rendered = diagnostic::render(&sources, &diags);
+            let rendered = diagnostic::render(&f.sources, &diags);
             insta::assert_snapshot!(printable(&format!(
                 "----- SOURCE\n{source}\n----- ERROR\n{rendered}"
             )));
@@ -122,26 +119,22 @@ fn warning_fixtures() {
         insta::glob!("fixtures/warning/*.cell", |path| {
             let rel = relative(path);
             let expect = expectation(path).unwrap_or_default();
-            let wanted = expect
-                .strip_prefix("warning: ")
-                .expect("a `// expect: warning: …` header");
+            let wanted = kind_of(&expect, "warning").expect("a `// expect: warning[KIND]` header");
             let (cell, warnings) = match load_file(&rel) {
                 Ok(x) => x,
-                Err((s, d)) => panic!(
-                    "{} should be valid:\n{}",
-                    rel.display(),
-                    diagnostic::render(&s, &d)
-                ),
+                Err(f) => panic!("{} should be valid:\n{}", rel.display(), f.render()),
             };
-            assert!(!warnings.is_empty() && warnings.iter().all(|w| !w.is_error()));
-            assert!(
-                warnings[0].message.contains(wanted),
+            assert!(!warnings.is_empty());
+            assert_eq!(
+                warnings[0].kind(),
+                wanted,
                 "{}: {}",
                 rel.display(),
-                warnings[0].message
+                warnings[0]
             );
             let source = std::fs::read_to_string(path).unwrap_or_default();
-            let rendered = diagnostic::render(&cell.sources, &warnings);
+            let diags: Vec<_> = warnings.iter().map(|w| w.to_diagnostic()).collect();
+            let rendered = diagnostic::render(&cell.sources, &diags);
             insta::assert_snapshot!(format!(
                 "----- SOURCE\n{source}\n----- WARNING\n{rendered}\n----- SUMMARY\n{}",
                 cellc::cli::check::summary(&cell)
@@ -150,14 +143,34 @@ fn warning_fixtures() {
     });
 }
 
+/// `KIND` of `error[KIND]` (or `warning[KIND]`).
+fn kind_of<'a>(expect: &'a str, severity: &str) -> Option<&'a str> {
+    expect
+        .strip_prefix(severity)?
+        .strip_prefix('[')?
+        .strip_suffix(']')
+}
+
 #[test]
 fn several_independent_errors_in_one_run() {
-    let (_, diags) =
-        load_file(Path::new("tests/fixtures/invalid/several-errors.cell")).unwrap_err();
-    let messages: Vec<&str> = diags.iter().map(|d| d.message.as_str()).collect();
-    // Unknown zone, wrong unit, wrong waypoint length, missing unit, unknown robot `b`.
-    assert_eq!(diags.len(), 5, "{messages:#?}");
-    assert!(messages.iter().any(|m| m.contains("no robot named `b`")));
+    let f = load_file(Path::new("tests/fixtures/invalid/several-errors.cell")).unwrap_err();
+    let kinds: Vec<&str> = f.errors.iter().map(Error::kind).collect();
+    // In source order: wrong unit, unknown zone, wrong waypoint length, missing unit, unknown
+    // robot `b`.
+    assert_eq!(
+        kinds,
+        [
+            "wrong-unit",
+            "unknown-name",
+            "count-mismatch",
+            "missing-unit",
+            "unknown-name"
+        ],
+        "{:#?}",
+        f.errors
+    );
+    assert!(f.errors.iter().any(|e| matches!(e,
+        Error::UnknownName { kind: NameKind::Robot, name, .. } if name == "b")));
 }
 
 #[test]
@@ -261,14 +274,14 @@ fn examples_are_valid_and_sized_as_documented() {
 fn lower(text: &str) -> cellc::model::Cell {
     match load_str("test.cell", text) {
         Ok((c, _)) => c,
-        Err((s, d)) => panic!("{}", diagnostic::render(&s, &d)),
+        Err(f) => panic!("{}", f.render()),
     }
 }
 
-fn errors(text: &str) -> Vec<String> {
+fn errors(text: &str) -> Vec<Error> {
     match load_str("test.cell", text) {
         Ok(_) => panic!("expected errors"),
-        Err((_, d)) => d.into_iter().map(|d| d.message).collect(),
+        Err(f) => f.errors,
     }
 }
 
@@ -353,9 +366,22 @@ fn polynomial_coefficients_are_in_j_per_s_to_the_k() {
     ));
     let e =
         errors("robot a: puma560\ntask a.t { op e energy 1 J/s * d + 2 J/s * d^1 for 1 s .. 2 s }");
-    assert!(e[0].contains("two terms with d^1"), "{e:?}");
+    assert!(
+        matches!(
+            &e[0],
+            Error::Duplicate {
+                what: Duplicated::PolyTerm(1),
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     let e = errors("robot a: puma560\ntask a.t { op e energy 1 J * d for 1 s .. 2 s }");
-    assert!(e[0].contains("coefficient of d^1 must be in J/s"), "{e:?}");
+    assert!(
+        matches!(&e[0], Error::WrongCoefficientUnit { k: 1, unit, .. } if unit == "J"),
+        "{e:?}"
+    );
+    assert!(e[0].to_string().contains("must be in J/s"), "{}", e[0]);
 }
 
 #[test]
@@ -373,7 +399,11 @@ fn relative_cycle_bound_and_minutes_are_distinct() {
         matches!(of.settings.cycle, Some(CycleBound::RelativeToMinimum { ratio, .. }) if close(ratio, 1.0))
     );
     assert_eq!(of.settings.scaling, Scaling::None);
-    assert!(errors("cell { cycle <= 110% }")[0].contains("wrong unit: expected a time"));
+    let e = errors("cell { cycle <= 110% }");
+    assert!(
+        matches!(&e[0], Error::WrongUnit { expected: cellc::units::Quantity::Time, unit, .. } if unit == "%"),
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -412,7 +442,13 @@ fn a_cycle_names_every_member_in_order() {
          precedence a.x after c.z",
     );
     assert_eq!(e.len(), 1, "{e:?}");
-    assert!(e[0].contains("a.x -> b.y -> c.z -> a.x"), "{}", e[0]);
+    match &e[0] {
+        Error::PrecedenceCycle { ops, others, .. } => {
+            assert_eq!(ops, &["a.x", "b.y", "c.z", "a.x"]);
+            assert_eq!(others.len(), 2, "the other two precedences of the cycle");
+        }
+        e => panic!("{e:?}"),
+    }
 }
 
 #[test]
@@ -436,15 +472,31 @@ fn sources_are_recorded_with_includes_first_loaded_order() {
 
 #[test]
 fn file_not_found_gives_path_as_written_and_resolved() {
-    let (_, d) = load_file(Path::new("tests/fixtures/invalid/include-missing.cell")).unwrap_err();
-    assert!(d[0].message.contains("`nowhere/robots.cell`"));
+    let f = load_file(Path::new("tests/fixtures/invalid/include-missing.cell")).unwrap_err();
+    match &f.errors[0] {
+        Error::CannotRead {
+            file,
+            resolved,
+            included_at,
+            ..
+        } => {
+            assert_eq!(file, "nowhere/robots.cell");
+            assert!(
+                resolved.ends_with("tests/fixtures/invalid/nowhere/robots.cell"),
+                "{}",
+                resolved.display()
+            );
+            assert!(included_at.is_some());
+        }
+        e => panic!("{e:?}"),
+    }
+    let f = load_file(Path::new("no/such/file.cell")).unwrap_err();
     assert!(
-        d[0].notes[0].contains("tests/fixtures/invalid/nowhere/robots.cell"),
+        matches!(&f.errors[0], Error::CannotRead { file, included_at: None, .. } if file == "no/such/file.cell"),
         "{:?}",
-        d[0].notes
+        f.errors
     );
-    let (_, d) = load_file(Path::new("no/such/file.cell")).unwrap_err();
-    assert!(d[0].message.contains("`no/such/file.cell`") && d[0].primary.is_none());
+    assert!(f.diagnostics()[0].primary.is_none());
 }
 
 mod never_panics {
@@ -603,9 +655,9 @@ mod never_panics {
             chain.push_str(&format!("precedence a.t{i} after a.t{}\n", i - 1));
         }
         chain.push_str("precedence a.t0 after a.t4999\n");
-        let e = load_str("chain.cell", &chain).unwrap_err().1;
+        let e = load_str("chain.cell", &chain).unwrap_err().errors;
         assert_eq!(e.len(), 1);
-        assert!(e[0].message.starts_with("precedence cycle: "));
+        assert!(matches!(&e[0], Error::PrecedenceCycle { ops, .. } if ops.len() == 5001));
     }
 }
 
@@ -641,12 +693,9 @@ fn language_reference_examples_parse_and_lower() {
         }
         if !b.contains("include")
             && !b.starts_with("task a.t {")
-            && let Err((s, d)) = load_str(&name, b)
+            && let Err(f) = load_str(&name, b)
         {
-            panic!(
-                "docs block {i} does not lower:\n{}",
-                diagnostic::render(&s, &d)
-            );
+            panic!("docs block {i} does not lower:\n{}", f.render());
         }
     }
 }

@@ -20,7 +20,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
-    let mut failed = String::new();
+    let mut failed = Vec::new();
     for path in &args.files {
         match super::load_cell(path) {
             // A closed stdout (`cellc check … | head`) is not an error of the cell.
@@ -29,14 +29,14 @@ pub fn run(args: &Args) -> CmdResult {
                     .lock()
                     .write_all(summary(&cell).as_bytes());
             }
-            Err(CliError::Input(text)) => failed.push_str(&text),
+            Err(e @ (CliError::Diagnostics { .. } | CliError::Message(_))) => failed.push(e),
             Err(e) => return Err(e),
         }
     }
     if failed.is_empty() {
         Ok(())
     } else {
-        Err(CliError::Input(failed))
+        Err(CliError::All(failed))
     }
 }
 

@@ -6,7 +6,7 @@
 //! the cell's regeneration setting) to `--output` or stdout, and the energy by trapezoidal
 //! quadrature under `full`, `bus` and `none` (to stdout, or stderr when the rows go to stdout).
 
-use std::fmt::{self, Write as _};
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use super::{CliError, CmdResult};
@@ -34,9 +34,13 @@ pub struct Args {
 }
 
 /// Why a motion CSV was rejected; `line` is 1-based.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CsvError {
     /// A row with the wrong number of columns.
+    #[error(
+        "line {line}: {found} columns, expected {expected} \
+         (t, then {dof} positions, {dof} velocities, {dof} accelerations)"
+    )]
     Columns {
         /// Line number.
         line: usize,
@@ -48,6 +52,7 @@ pub enum CsvError {
         dof: usize,
     },
     /// A cell that is not a finite number.
+    #[error("line {line}, column {column}: `{text}` is not a number")]
     Number {
         /// Line number.
         line: usize,
@@ -57,40 +62,15 @@ pub enum CsvError {
         text: String,
     },
     /// A time not after the previous row's.
+    #[error("line {line}: time is not after the previous row's (times must increase)")]
     Time {
         /// Line number.
         line: usize,
     },
     /// No data rows.
+    #[error("the motion file has no data rows")]
     Empty,
 }
-
-impl fmt::Display for CsvError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CsvError::Columns {
-                line,
-                expected,
-                found,
-                dof,
-            } => write!(
-                f,
-                "line {line}: {found} columns, expected {expected} \
-                 (t, then {dof} positions, {dof} velocities, {dof} accelerations)"
-            ),
-            CsvError::Number { line, column, text } => {
-                write!(f, "line {line}, column {column}: `{text}` is not a number")
-            }
-            CsvError::Time { line } => write!(
-                f,
-                "line {line}: time is not after the previous row's (times must increase)"
-            ),
-            CsvError::Empty => write!(f, "the motion file has no data rows"),
-        }
-    }
-}
-
-impl std::error::Error for CsvError {}
 
 /// The result of evaluating a motion.
 #[derive(Debug, Clone, PartialEq)]

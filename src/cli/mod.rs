@@ -51,24 +51,59 @@ enum Command {
     Sweep(sweep::Args),
 }
 
-/// Why a command failed.
-#[derive(Debug)]
+/// Why a command failed: data until `main` prints it (its `Display` is the text for stderr).
+#[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    /// Invalid input; the text (rendered diagnostics) goes to stderr; exit code 1.
-    Input(String),
+    /// Invalid input: diagnostics about the sources; exit code 1.
+    #[error("{}", diagnostic::render(sources, diagnostics))]
+    Diagnostics {
+        /// The sources the diagnostics point into.
+        sources: SourceMap,
+        /// The diagnostics.
+        diagnostics: Vec<Diagnostic>,
+    },
+    /// A failure with no place in the sources (a file that cannot be written, say); exit
+    /// code 1.
+    #[error("error: {0}\n")]
+    Message(String),
     /// A bad command line that clap could not catch; exit code 2.
+    #[error("error: {0}\n")]
     Usage(String),
+    /// Several failures (one per file of `cellc check`), in order.
+    #[error("{}", .0.iter().map(ToString::to_string).collect::<String>())]
+    All(Vec<CliError>),
 }
 
 impl CliError {
     /// An input error from diagnostics about `sources`.
     pub fn diagnostics(sources: &SourceMap, diags: &[Diagnostic]) -> Self {
-        CliError::Input(diagnostic::render(sources, diags))
+        CliError::Diagnostics {
+            sources: sources.clone(),
+            diagnostics: diags.to_vec(),
+        }
     }
 
     /// An input error with a bare message (a file that cannot be written, say).
     pub fn message(msg: impl Into<String>) -> Self {
-        CliError::Input(format!("error: {}\n", msg.into()))
+        CliError::Message(msg.into())
+    }
+
+    /// The exit code: 2 for a bad command line, 1 otherwise.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Usage(_) => 2,
+            CliError::All(all) => all.iter().map(CliError::exit_code).max().unwrap_or(1),
+            _ => 1,
+        }
+    }
+}
+
+impl From<crate::lower::Failed> for CliError {
+    fn from(f: crate::lower::Failed) -> Self {
+        CliError::Diagnostics {
+            diagnostics: f.diagnostics(),
+            sources: f.sources,
+        }
     }
 }
 
@@ -78,15 +113,12 @@ pub type CmdResult = Result<(), CliError>;
 /// Parses and lowers a cell file, rendering any diagnostics into a [`CliError`].
 /// Warnings are printed to stderr and do not fail.
 pub fn load_cell(path: &Path) -> Result<Cell, CliError> {
-    match crate::lower::load_file(path) {
-        Ok((cell, warnings)) => {
-            if !warnings.is_empty() {
-                eprint!("{}", diagnostic::render(&cell.sources, &warnings));
-            }
-            Ok(cell)
-        }
-        Err((sources, diags)) => Err(CliError::diagnostics(&sources, &diags)),
+    let (cell, warnings) = crate::lower::load_file(path)?;
+    if !warnings.is_empty() {
+        let diags: Vec<Diagnostic> = warnings.iter().map(|w| w.to_diagnostic()).collect();
+        eprint!("{}", diagnostic::render(&cell.sources, &diags));
     }
+    Ok(cell)
 }
 
 /// Finds an operation by `robot.op` or by a unique bare name.
@@ -146,13 +178,9 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(CliError::Input(text)) => {
-            eprint!("{text}");
-            ExitCode::from(1)
-        }
-        Err(CliError::Usage(text)) => {
-            eprintln!("error: {text}");
-            ExitCode::from(2)
+        Err(e) => {
+            eprint!("{e}");
+            ExitCode::from(e.exit_code())
         }
     }
 }

@@ -5,13 +5,17 @@
 //! warnings; or every error found (several independent errors per run) and the sources they
 //! point into. Files named by the cell (URDF, CSV) are only checked for readability here.
 //!
-//! Submodules: [`values`] (literals and units), `robot` (robots), `task` (tasks and
+//! Submodules: [`error`] (what lowering reports, as data, and the one place that turns it into
+//! diagnostics), [`values`] (literals and units), `robot` (robots), `task` (tasks and
 //! operations), `order` (precedences and cycle detection).
 
+pub mod error;
 mod order;
 mod robot;
 mod task;
 pub mod values;
+
+pub use error::{Error, Warning};
 
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
@@ -21,15 +25,49 @@ use crate::model::{self, Cell, CycleBound, PwlTolerance, Regeneration, Scaling, 
 use crate::span::{FileId, SourceMap, Span};
 use crate::syntax::{self, ast};
 use crate::units::Quantity;
+use error::{Duplicated, Expected, FileKind, NameKind, Section, Shape};
 use values::Sink;
 
 /// Deepest chain of includes.
 const MAX_INCLUDE_DEPTH: usize = 32;
 
+/// A cell that did not lower: every error found (and the warnings so far), with the sources
+/// they point into.
+#[derive(Debug)]
+pub struct Failed {
+    /// Every source read.
+    pub sources: SourceMap,
+    /// The errors, ordered by where they point (spanless ones first), as a reader meets them.
+    pub errors: Vec<Error>,
+    /// The warnings, in the same order.
+    pub warnings: Vec<Warning>,
+}
+
+impl Failed {
+    /// Errors and warnings as diagnostics, ordered by where they point (spanless ones first),
+    /// as a reader meets them.
+    pub fn diagnostics(&self) -> Vec<Diagnostic> {
+        let errors = self.errors.iter().map(Error::to_diagnostic);
+        sorted(
+            errors
+                .chain(self.warnings.iter().map(Warning::to_diagnostic))
+                .collect(),
+        )
+    }
+
+    /// The errors rendered against the sources.
+    pub fn render(&self) -> String {
+        crate::diagnostic::render(&self.sources, &self.diagnostics())
+    }
+}
+
+/// The result of loading a cell: the cell and its warnings, or why it did not lower.
+pub type Loaded = Result<(Cell, Vec<Warning>), Failed>;
+
 /// Reads, parses and lowers the cell file at `path` (and its includes).
 ///
 /// Returns the cell and its warnings, or every source read so far with the errors.
-pub fn load_file(path: &Path) -> Result<(Cell, Vec<Diagnostic>), (SourceMap, Vec<Diagnostic>)> {
+pub fn load_file(path: &Path) -> Loaded {
     let mut loader = Loader::default();
     let written = path.to_string_lossy().into_owned();
     loader.load(&written, path.to_path_buf(), None, 0);
@@ -40,7 +78,7 @@ pub fn load_file(path: &Path) -> Result<(Cell, Vec<Diagnostic>), (SourceMap, Vec
         ..
     } = loader;
     if sink.has_errors() {
-        return Err((sources, sorted(sink.diags)));
+        return Err(failed(sources, sink));
     }
     let stem = path
         .file_stem()
@@ -52,12 +90,9 @@ pub fn load_file(path: &Path) -> Result<(Cell, Vec<Diagnostic>), (SourceMap, Vec
 
 /// Parses and lowers one in-memory source named `name`; its includes and the files it names
 /// are read from disk relative to `name`'s directory. Used by tests and tools.
-pub fn load_str(
-    name: &str,
-    text: &str,
-) -> Result<(Cell, Vec<Diagnostic>), (SourceMap, Vec<Diagnostic>)> {
+pub fn load_str(name: &str, text: &str) -> Loaded {
     let mut loader = Loader::default();
-    loader.load_text(name, PathBuf::from(name), text.to_string(), None, 0);
+    loader.load_text(name, PathBuf::from(name), text.to_string(), 0);
     let Loader {
         sources,
         mut sink,
@@ -65,7 +100,7 @@ pub fn load_str(
         ..
     } = loader;
     if sink.has_errors() {
-        return Err((sources, sorted(sink.diags)));
+        return Err(failed(sources, sink));
     }
     let stem = Path::new(name)
         .file_stem()
@@ -81,16 +116,30 @@ fn sorted(mut diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
     diags
 }
 
-fn finish(
-    cell: Option<Cell>,
-    sink: Sink,
-) -> Result<(Cell, Vec<Diagnostic>), (SourceMap, Vec<Diagnostic>)> {
-    let errors = sink.has_errors();
-    let diags = sorted(sink.diags);
+/// `items` ordered by where their diagnostics point (spanless ones first; stable).
+fn by_position<T>(mut items: Vec<T>, diagnostic: impl Fn(&T) -> Diagnostic) -> Vec<T> {
+    items.sort_by_cached_key(|x| {
+        let d = diagnostic(x);
+        d.primary.as_ref().map(|(s, _)| (s.file, s.start, s.end))
+    });
+    items
+}
+
+fn failed(sources: SourceMap, sink: Sink) -> Failed {
+    Failed {
+        sources,
+        errors: by_position(sink.errors, Error::to_diagnostic),
+        warnings: by_position(sink.warnings, Warning::to_diagnostic),
+    }
+}
+
+fn finish(cell: Option<Cell>, sink: Sink) -> Loaded {
     match cell {
-        Some(cell) if !errors => Ok((cell, diags)),
-        Some(cell) => Err((cell.sources, diags)),
-        None => Err((SourceMap::default(), diags)),
+        Some(cell) if !sink.has_errors() => {
+            Ok((cell, by_position(sink.warnings, Warning::to_diagnostic)))
+        }
+        Some(cell) => Err(failed(cell.sources, sink)),
+        None => Err(failed(SourceMap::default(), sink)),
     }
 }
 
@@ -115,12 +164,11 @@ impl Loader {
                 .skip_while(|(p, _)| *p != canon)
                 .map(|(_, w)| w.clone())
                 .collect();
-            let d = Diagnostic::error(
-                format!("include cycle: `{written}` includes itself"),
-                from.unwrap_or_default(),
-            )
-            .with_note(format!("the chain is {} -> {written}", chain.join(" -> ")));
-            self.sink.push(d);
+            self.sink.error(Error::IncludeCycle {
+                file: written.to_string(),
+                chain,
+                span: from.unwrap_or_default(),
+            });
             return;
         }
         if !self.seen.insert(canon.clone()) {
@@ -129,18 +177,11 @@ impl Loader {
         let bytes = match std::fs::read(&resolved) {
             Ok(b) => b,
             Err(e) => {
-                let what = if from.is_some() {
-                    "cannot read included file"
-                } else {
-                    "cannot read"
-                };
-                let msg = format!("{what} `{written}`");
-                let note = format!("resolved to `{}`: {e}", resolved.display());
-                self.sink.push(match from {
-                    Some(span) => Diagnostic::error(msg, span)
-                        .with_label("included here")
-                        .with_note(note),
-                    None => Diagnostic::error_without_span(msg).with_note(note),
+                self.sink.error(Error::CannotRead {
+                    file: written.to_string(),
+                    resolved,
+                    reason: e.to_string(),
+                    included_at: from,
                 });
                 return;
             }
@@ -150,22 +191,16 @@ impl Loader {
             let id = self
                 .sources
                 .add(written, resolved, syntax::printable(&text));
-            self.sink.push(syntax::not_utf8(id, offset));
+            self.sink
+                .error(Error::Syntax(Box::new(syntax::not_utf8(id, offset))));
             return;
         }
         self.stack.push((canon, written.to_string()));
-        self.load_text(written, resolved, text, from, depth);
+        self.load_text(written, resolved, text, depth);
         self.stack.pop();
     }
 
-    fn load_text(
-        &mut self,
-        written: &str,
-        resolved: PathBuf,
-        text: String,
-        from: Option<Span>,
-        depth: usize,
-    ) {
+    fn load_text(&mut self, written: &str, resolved: PathBuf, text: String, depth: usize) {
         // The parser reads the text as it is; the source map keeps a copy safe to print.
         let id = self
             .sources
@@ -174,7 +209,7 @@ impl Loader {
         let file = match parsed {
             Ok(f) => f,
             Err(d) => {
-                self.sink.push(*d);
+                self.sink.error(Error::Syntax(d));
                 return;
             }
         };
@@ -182,13 +217,12 @@ impl Loader {
             match item {
                 ast::Item::Include(inc) => {
                     if depth >= MAX_INCLUDE_DEPTH {
-                        self.sink.push(Diagnostic::error(
-                            format!("includes nested more than {MAX_INCLUDE_DEPTH} deep"),
-                            inc.span,
-                        ));
+                        self.sink.error(Error::IncludeDepth {
+                            span: inc.span,
+                            max: MAX_INCLUDE_DEPTH,
+                        });
                         continue;
                     }
-                    let _ = from;
                     let dir = self.sources.dir_of(id).to_path_buf();
                     let resolved = dir.join(&inc.path.value);
                     self.load(&inc.path.value, resolved, Some(inc.path.span), depth + 1);
@@ -225,7 +259,7 @@ impl Lower<'_> {
     }
 
     /// Checks that a file named in the cell can be opened.
-    pub(crate) fn check_readable(&mut self, s: &ast::Str, what: &str) -> PathBuf {
+    pub(crate) fn check_readable(&mut self, s: &ast::Str, what: FileKind) -> PathBuf {
         let path = self.dir_of(s.span.file).join(&s.value);
         if let Err(e) = std::fs::File::open(&path).and_then(|f| {
             if f.metadata()?.is_dir() {
@@ -234,11 +268,13 @@ impl Lower<'_> {
                 Ok(())
             }
         }) {
-            self.sink.push(
-                Diagnostic::error(format!("cannot read {what} `{}`", s.value), s.span)
-                    .with_label("referenced here")
-                    .with_note(format!("resolved to `{}`: {e}", path.display())),
-            );
+            self.sink.error(Error::CannotReadFile {
+                what,
+                file: s.value.clone(),
+                resolved: path.clone(),
+                reason: e.to_string(),
+                span: s.span,
+            });
         }
         path
     }
@@ -248,19 +284,12 @@ impl Lower<'_> {
         if let Some(&i) = self.robot_index.get(&name.name) {
             return Some(model::RobotId(i));
         }
-        let mut d = Diagnostic::error(format!("no robot named `{}`", name.name), name.span)
-            .with_label("unknown robot");
-        if let Some(c) =
-            crate::syntax::parse::closest(&name.name, self.robots.iter().map(|r| r.name.as_str()))
-        {
-            d = d.with_hint(format!("did you mean `{c}`?"));
-        } else if self.robots.is_empty() {
-            d = d.with_hint("declare it with `robot NAME: puma560 { … }`");
-        } else if self.robots.len() <= 8 {
-            let names: Vec<&str> = self.robots.iter().map(|r| r.name.as_str()).collect();
-            d = d.with_hint(format!("the robots are: {}", names.join(", ")));
-        }
-        self.sink.push(d);
+        self.sink.error(Error::UnknownName {
+            kind: NameKind::Robot,
+            name: name.name.clone(),
+            span: name.span,
+            candidates: self.robots.iter().map(|r| r.name.clone()).collect(),
+        });
         None
     }
 
@@ -269,16 +298,12 @@ impl Lower<'_> {
         if let Some(&i) = self.zone_index.get(&name.name) {
             return Some(model::ZoneId(i));
         }
-        let mut d = Diagnostic::error(format!("no zone named `{}`", name.name), name.span)
-            .with_label("unknown zone");
-        if let Some(c) =
-            crate::syntax::parse::closest(&name.name, self.zones.iter().map(|z| z.name.as_str()))
-        {
-            d = d.with_hint(format!("did you mean `{c}`?"));
-        } else {
-            d = d.with_hint(format!("declare it with `zone {}`", name.name));
-        }
-        self.sink.push(d);
+        self.sink.error(Error::UnknownName {
+            kind: NameKind::Zone,
+            name: name.name.clone(),
+            span: name.span,
+            candidates: self.zones.iter().map(|z| z.name.clone()).collect(),
+        });
         None
     }
 }
@@ -311,11 +336,11 @@ fn lower_items(
         match item {
             ast::Item::Cell(c) => {
                 if let Some(first) = cell_span {
-                    lw.sink.push(
-                        Diagnostic::error("a second `cell` block", c.span)
-                            .with_secondary(first, "the first one")
-                            .with_hint("merge the settings into one block"),
-                    );
+                    lw.sink.error(Error::Duplicate {
+                        what: Duplicated::CellBlock,
+                        span: c.span,
+                        first,
+                    });
                     continue;
                 }
                 cell_span = Some(c.span);
@@ -324,48 +349,8 @@ fn lower_items(
                 }
                 lower_settings(&mut lw, c, &mut settings);
             }
-            ast::Item::Zone(z) => {
-                for n in &z.names {
-                    if let Some(prev) = lw.zone_index.get(&n.name).and_then(|&i| lw.zones.get(i)) {
-                        let first = prev.span;
-                        lw.sink.push(
-                            Diagnostic::error(
-                                format!("zone `{}` is declared twice", n.name),
-                                n.span,
-                            )
-                            .with_secondary(first, "first declared here"),
-                        );
-                        continue;
-                    }
-                    lw.zone_index.insert(n.name.clone(), lw.zones.len());
-                    lw.zones.push(model::Zone {
-                        name: n.name.clone(),
-                        span: n.span,
-                    });
-                }
-            }
-            ast::Item::Robot(r) => {
-                if let Some(prev) = lw
-                    .robot_index
-                    .get(&r.name.name)
-                    .and_then(|&i| lw.robots.get(i))
-                {
-                    let first = prev.span;
-                    lw.sink.push(
-                        Diagnostic::error(
-                            format!("robot `{}` is declared twice", r.name.name),
-                            r.name.span,
-                        )
-                        .with_secondary(first, "first declared here"),
-                    );
-                    continue;
-                }
-                // Kept even when invalid, so that references to it do not cascade into errors.
-                let robot = robot::lower_robot(&mut lw, r);
-                lw.robot_index.insert(robot.name.clone(), lw.robots.len());
-                lw.limits.push(robot::effective_limits(&robot));
-                lw.robots.push(robot);
-            }
+            ast::Item::Zone(z) => z.names.iter().for_each(|n| declare_zone(&mut lw, n)),
+            ast::Item::Robot(r) => declare_robot(&mut lw, r),
             _ => {}
         }
     }
@@ -393,10 +378,7 @@ fn lower_items(
 
     if lw.robots.is_empty() && !lw.sink.has_errors() {
         let span = cell_span.unwrap_or_default();
-        lw.sink.push(
-            Diagnostic::warning("the cell has no robots", span)
-                .with_hint("declare one with `robot NAME: puma560 { … }`"),
-        );
+        lw.sink.warn(Warning::NoRobots { span });
     }
     settings.span = cell_span.unwrap_or_default();
     let Lower {
@@ -419,6 +401,46 @@ fn lower_items(
     })
 }
 
+/// Declares a zone, unless its name is taken.
+fn declare_zone(lw: &mut Lower, n: &ast::Ident) {
+    if let Some(prev) = lw.zone_index.get(&n.name).and_then(|&i| lw.zones.get(i)) {
+        let first = prev.span;
+        lw.sink.error(Error::Duplicate {
+            what: Duplicated::Zone(n.name.clone()),
+            span: n.span,
+            first,
+        });
+        return;
+    }
+    lw.zone_index.insert(n.name.clone(), lw.zones.len());
+    lw.zones.push(model::Zone {
+        name: n.name.clone(),
+        span: n.span,
+    });
+}
+
+/// Lowers and declares a robot, unless its name is taken.
+fn declare_robot(lw: &mut Lower, r: &ast::Robot) {
+    if let Some(prev) = lw
+        .robot_index
+        .get(&r.name.name)
+        .and_then(|&i| lw.robots.get(i))
+    {
+        let first = prev.span;
+        lw.sink.error(Error::Duplicate {
+            what: Duplicated::Robot(r.name.name.clone()),
+            span: r.name.span,
+            first,
+        });
+        return;
+    }
+    // Kept even when invalid, so that references to it do not cascade into errors.
+    let robot = robot::lower_robot(lw, r);
+    lw.robot_index.insert(robot.name.clone(), lw.robots.len());
+    lw.limits.push(robot::effective_limits(&robot));
+    lw.robots.push(robot);
+}
+
 const SETTINGS: &[&str] = &[
     "cycle",
     "scaling",
@@ -434,10 +456,11 @@ fn lower_settings(lw: &mut Lower, c: &ast::CellBlock, s: &mut Settings) {
     let mut seen: Vec<(String, Span)> = Vec::new();
     let mut once = |lw: &mut Lower, key: &str, span: Span| -> bool {
         if let Some((_, first)) = seen.iter().find(|(k, _)| k == key) {
-            lw.sink.push(
-                Diagnostic::error(format!("`{key}` is set twice"), span)
-                    .with_secondary(*first, "first set here"),
-            );
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Setting(key.to_string()),
+                span,
+                first: *first,
+            });
             return false;
         }
         seen.push((key.to_string(), span));
@@ -480,15 +503,18 @@ fn lower_settings(lw: &mut Lower, c: &ast::CellBlock, s: &mut Settings) {
     }
 }
 
-/// Reports an unknown key with the closest known one.
-pub(crate) fn unknown_key(lw: &mut Lower, key: &ast::Ident, what: &str, known: &[&str]) {
-    let mut d = Diagnostic::error(format!("unknown {what} `{}`", key.name), key.span)
-        .with_label(format!("not a {what}"));
-    d = match crate::syntax::parse::closest(&key.name, known.iter().copied()) {
-        Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-        None => d.with_hint(format!("known: {}", known.join(", "))),
-    };
-    lw.sink.push(d);
+/// Reports an unknown key of `section`, with the known ones.
+pub(crate) fn unknown_key(lw: &mut Lower, key: &ast::Ident, section: Section, known: &[&str]) {
+    lw.sink.error(Error::UnknownName {
+        kind: NameKind::Key(section),
+        name: key.name.clone(),
+        span: key.span,
+        candidates: strings(known),
+    });
+}
+
+fn strings(words: &[&str]) -> Vec<String> {
+    words.iter().map(|w| w.to_string()).collect()
 }
 
 /// The word of a property (`scaling dynamic`), reporting anything else.
@@ -496,22 +522,21 @@ pub(crate) fn word<'p>(lw: &mut Lower, p: &'p ast::Property, choices: &[&str]) -
     match &p.value {
         ast::PropValue::Word(w) if choices.contains(&w.name.as_str()) => Some(&w.name),
         ast::PropValue::Word(w) => {
-            let mut d = Diagnostic::error(
-                format!("`{}` is not a valid {}", w.name, p.key.name),
-                w.span,
-            );
-            d = match crate::syntax::parse::closest(&w.name, choices.iter().copied()) {
-                Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                None => d.with_hint(format!("choose one of: {}", choices.join(", "))),
-            };
-            lw.sink.push(d);
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::Word {
+                    setting: p.key.name.clone(),
+                },
+                name: w.name.clone(),
+                span: w.span,
+                candidates: strings(choices),
+            });
             None
         }
         _ => {
-            lw.sink.push(
-                Diagnostic::error(format!("expected one of: {}", choices.join(", ")), p.span)
-                    .with_label("not a word"),
-            );
+            lw.sink.error(Error::Expected {
+                expected: Expected::OneOf(strings(choices)),
+                span: p.span,
+            });
             None
         }
     }
@@ -522,10 +547,7 @@ pub(crate) fn lit<'p>(lw: &mut Lower, p: &'p ast::Property) -> Option<&'p ast::Q
     match &p.value {
         ast::PropValue::Value(ast::Value::Quantity(q)) => Some(q),
         _ => {
-            lw.sink.push(
-                Diagnostic::error(format!("`{}` takes a single value", p.key.name), p.span)
-                    .with_label("expected a number with its unit"),
-            );
+            lw.sink.error(shape(p, Shape::Single));
             None
         }
     }
@@ -536,10 +558,7 @@ pub(crate) fn block<'p>(lw: &mut Lower, p: &'p ast::Property) -> Option<&'p [ast
     match &p.value {
         ast::PropValue::Block(b) => Some(b),
         _ => {
-            lw.sink.push(Diagnostic::error(
-                format!("`{}` takes a block `{{ … }}`", p.key.name),
-                p.span,
-            ));
+            lw.sink.error(shape(p, Shape::Block));
             None
         }
     }
@@ -550,12 +569,17 @@ pub(crate) fn value<'p>(lw: &mut Lower, p: &'p ast::Property) -> Option<&'p ast:
     match &p.value {
         ast::PropValue::Value(v) => Some(v),
         _ => {
-            lw.sink.push(Diagnostic::error(
-                format!("`{}` takes a value or a vector", p.key.name),
-                p.span,
-            ));
+            lw.sink.error(shape(p, Shape::Value));
             None
         }
+    }
+}
+
+fn shape(p: &ast::Property, shape: Shape) -> Error {
+    Error::PropertyShape {
+        key: p.key.name.clone(),
+        shape,
+        span: p.span,
     }
 }
 
@@ -563,10 +587,11 @@ pub(crate) fn value<'p>(lw: &mut Lower, p: &'p ast::Property) -> Option<&'p ast:
 pub(crate) fn no_duplicates(lw: &mut Lower, props: &[ast::Property]) {
     for (i, p) in props.iter().enumerate() {
         if let Some(first) = props[..i].iter().find(|q| q.key.name == p.key.name) {
-            lw.sink.push(
-                Diagnostic::error(format!("`{}` is set twice", p.key.name), p.key.span)
-                    .with_secondary(first.key.span, "first set here"),
-            );
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Setting(p.key.name.clone()),
+                span: p.key.span,
+                first: first.key.span,
+            });
         }
     }
 }
@@ -591,54 +616,7 @@ fn lower_setting(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
                 };
             }
         }
-        "dp" => {
-            let Some(props) = block(lw, p) else { return };
-            no_duplicates(lw, props);
-            for q in props {
-                let Some(l) = lit(lw, q) else { continue };
-                match q.key.name.as_str() {
-                    "n_tau" => {
-                        if let Some(n) = lw.sink.count(l, 2, 100_000) {
-                            s.dp.n_tau = n;
-                        }
-                    }
-                    "n_nu" => {
-                        if let Some(n) = lw.sink.count(l, 2, 100_000) {
-                            s.dp.n_nu = n;
-                        }
-                    }
-                    "n_t" => {
-                        if let Some(n) = lw.sink.count(l, 2, 1_000_000) {
-                            s.dp.n_t = n;
-                        }
-                    }
-                    "refine" => {
-                        if let Some(n) = lw.sink.count(l, 0, 8) {
-                            s.dp.refine = n;
-                        }
-                    }
-                    "stretch" => {
-                        let v = lw.sink.scalar(l, Quantity::Dimensionless);
-                        if let Some(v) = v {
-                            if v >= 1.0 {
-                                s.dp.stretch = v;
-                            } else {
-                                lw.sink.push(Diagnostic::error(
-                                    "the stretch must be at least 1 (the time-optimal T0)",
-                                    l.span,
-                                ));
-                            }
-                        }
-                    }
-                    _ => unknown_key(
-                        lw,
-                        &q.key,
-                        "DP setting",
-                        &["n_tau", "n_nu", "n_t", "stretch", "refine"],
-                    ),
-                }
-            }
-        }
+        "dp" => lower_dp(lw, p, s),
         "topp_points" => {
             if let Some(l) = lit(lw, p)
                 && let Some(n) = lw.sink.count(l, 2, 1_000_000)
@@ -668,52 +646,102 @@ fn lower_setting(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
                 s.controller_period = v;
             }
         }
-        "solver" => {
-            let Some(props) = block(lw, p) else { return };
-            no_duplicates(lw, props);
-            for q in props {
-                match q.key.name.as_str() {
-                    "time_limit" => {
-                        let Some(l) = lit(lw, q) else { continue };
-                        let v = lw.sink.scalar(l, Quantity::Time);
-                        if let Some(v) = lw.sink.positive(v, l.span, "the time limit") {
-                            s.solver.time_limit = Some(v);
-                        }
-                    }
-                    "gap" => {
-                        let Some(l) = lit(lw, q) else { continue };
-                        let v = lw.sink.scalar(l, Quantity::Dimensionless);
-                        if let Some(v) = lw.sink.non_negative(v, l.span, "the gap") {
-                            s.solver.gap = v;
-                        }
-                    }
-                    "threads" => {
-                        if let ast::PropValue::Word(w) = &q.value
-                            && w.name == "auto"
-                        {
-                            s.solver.threads = None;
-                            continue;
-                        }
-                        let Some(l) = lit(lw, q) else { continue };
-                        if let Some(n) = lw.sink.count(l, 1, 1024) {
-                            s.solver.threads = Some(n);
-                        }
-                    }
-                    "seed" => {
-                        let Some(l) = lit(lw, q) else { continue };
-                        if let Some(n) = lw.sink.count(l, 0, u32::MAX as usize) {
-                            s.solver.seed = u32::try_from(n).unwrap_or(0);
-                        }
-                    }
-                    _ => unknown_key(
-                        lw,
-                        &q.key,
-                        "solver setting",
-                        &["time_limit", "gap", "threads", "seed"],
-                    ),
+        "solver" => lower_solver(lw, p, s),
+        _ => unknown_key(lw, &p.key, Section::Cell, SETTINGS),
+    }
+}
+
+/// `dp { n_tau …; n_nu …; n_t …; stretch …; refine … }`: the DP grid.
+fn lower_dp(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
+    let Some(props) = block(lw, p) else { return };
+    no_duplicates(lw, props);
+    for q in props {
+        let Some(l) = lit(lw, q) else { continue };
+        match q.key.name.as_str() {
+            "n_tau" => {
+                if let Some(n) = lw.sink.count(l, 2, 100_000) {
+                    s.dp.n_tau = n;
                 }
             }
+            "n_nu" => {
+                if let Some(n) = lw.sink.count(l, 2, 100_000) {
+                    s.dp.n_nu = n;
+                }
+            }
+            "n_t" => {
+                if let Some(n) = lw.sink.count(l, 2, 1_000_000) {
+                    s.dp.n_t = n;
+                }
+            }
+            "refine" => {
+                if let Some(n) = lw.sink.count(l, 0, 8) {
+                    s.dp.refine = n;
+                }
+            }
+            "stretch" => {
+                let v = lw.sink.scalar(l, Quantity::Dimensionless);
+                if let Some(v) = v {
+                    if v >= 1.0 {
+                        s.dp.stretch = v;
+                    } else {
+                        lw.sink.error(Error::StretchBelowOne { span: l.span });
+                    }
+                }
+            }
+            _ => unknown_key(
+                lw,
+                &q.key,
+                Section::Dp,
+                &["n_tau", "n_nu", "n_t", "stretch", "refine"],
+            ),
         }
-        _ => unknown_key(lw, &p.key, "cell setting", SETTINGS),
+    }
+}
+
+/// `solver { time_limit …; gap …; threads …; seed … }`: the MILP solver's limits.
+fn lower_solver(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
+    let Some(props) = block(lw, p) else { return };
+    no_duplicates(lw, props);
+    for q in props {
+        match q.key.name.as_str() {
+            "time_limit" => {
+                let Some(l) = lit(lw, q) else { continue };
+                let v = lw.sink.scalar(l, Quantity::Time);
+                if let Some(v) = lw.sink.positive(v, l.span, "the time limit") {
+                    s.solver.time_limit = Some(v);
+                }
+            }
+            "gap" => {
+                let Some(l) = lit(lw, q) else { continue };
+                let v = lw.sink.scalar(l, Quantity::Dimensionless);
+                if let Some(v) = lw.sink.non_negative(v, l.span, "the gap") {
+                    s.solver.gap = v;
+                }
+            }
+            "threads" => {
+                if let ast::PropValue::Word(w) = &q.value
+                    && w.name == "auto"
+                {
+                    s.solver.threads = None;
+                    continue;
+                }
+                let Some(l) = lit(lw, q) else { continue };
+                if let Some(n) = lw.sink.count(l, 1, 1024) {
+                    s.solver.threads = Some(n);
+                }
+            }
+            "seed" => {
+                let Some(l) = lit(lw, q) else { continue };
+                if let Some(n) = lw.sink.count(l, 0, u32::MAX as usize) {
+                    s.solver.seed = u32::try_from(n).unwrap_or(0);
+                }
+            }
+            _ => unknown_key(
+                lw,
+                &q.key,
+                Section::Solver,
+                &["time_limit", "gap", "threads", "seed"],
+            ),
+        }
     }
 }

@@ -8,7 +8,7 @@
 use std::collections::VecDeque;
 
 use super::Lower;
-use crate::diagnostic::Diagnostic;
+use super::error::{Error, NameKind};
 use crate::model::{Node, Precedence};
 use crate::span::Span;
 use crate::syntax::ast;
@@ -31,18 +31,14 @@ fn resolve(lw: &mut Lower, n: &ast::Node) -> Option<Node> {
                 .map(|o| o.name.clone()),
         )
         .collect();
-    let mut d = Diagnostic::error(
-        format!(
-            "robot `{}` has no operation or task named `{}`",
-            n.robot.name, n.name.name
-        ),
-        n.name.span,
-    )
-    .with_label("unknown name");
-    if let Some(c) = crate::syntax::parse::closest(&n.name.name, names.iter().map(|s| s.as_str())) {
-        d = d.with_hint(format!("did you mean `{}.{c}`?", n.robot.name));
-    }
-    lw.sink.push(d);
+    lw.sink.error(Error::UnknownName {
+        kind: NameKind::OpOrTask {
+            robot: n.robot.name.clone(),
+        },
+        name: n.name.name.clone(),
+        span: n.name.span,
+        candidates: names,
+    });
     None
 }
 
@@ -143,21 +139,13 @@ pub(super) fn check_cycles(lw: &mut Lower) {
             .first()
             .map(|i| lw.precedences[*i].span)
             .unwrap_or(lw.operations[v].span);
-        let mut d = Diagnostic::error(format!("precedence cycle: {}", names.join(" -> ")), span)
-            .with_label("this precedence closes the cycle")
-            .with_note(format!(
-                "each operation must start after the one before it finishes, so none of {} can start",
-                {
-                    let mut m = names.clone();
-                    m.pop();
-                    m.join(", ")
-                }
-            ))
-            .with_hint("remove one of these precedences, or relax it");
-        for i in precs.iter().skip(1) {
-            d = d.with_secondary(lw.precedences[*i].span, "part of the cycle");
-        }
-        lw.sink.push(d);
+        let others = precs.iter().skip(1).map(|i| lw.precedences[*i].span);
+        let e = Error::PrecedenceCycle {
+            ops: names,
+            span,
+            others: others.collect(),
+        };
+        lw.sink.error(e);
     }
 }
 

@@ -1,7 +1,9 @@
 //! Robots: model source, drives, friction, limits, payload, home pose, gravity, power modes.
 
-use super::{Lower, block, lit, no_duplicates, unknown_key, value};
-use crate::diagnostic::Diagnostic;
+use super::error::{
+    Counted, Duplicated, Error, Expected, FileKind, NameKind, Posed, Section, VectorOf,
+};
+use super::{Lower, block, lit, no_duplicates, strings, unknown_key, value};
 use crate::model::{
     self, DhConvention, DhLink, Drives, Friction, JointKind, Limits, Payload, PerJoint, PowerMode,
     RobotSource,
@@ -26,7 +28,7 @@ pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
     let (source, dof) = match &r.source {
         ast::RobotSource::Builtin(name) => builtin_source(lw, name),
         ast::RobotSource::Urdf { file, base, tip } => {
-            let path = lw.check_readable(file, "URDF file");
+            let path = lw.check_readable(file, FileKind::Urdf);
             let source = RobotSource::Urdf {
                 written: file.value.clone(),
                 path,
@@ -46,7 +48,7 @@ pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
         && robot.dof.is_none_or(|n| h.len() == n)
     {
         let limits = effective_limits(&robot);
-        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, "the home pose");
+        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, Posed::HomePose);
     }
     robot
 }
@@ -59,20 +61,12 @@ fn builtin_source(lw: &mut Lower, name: &ast::Ident) -> (RobotSource, Option<usi
     if let Some(n) = crate::dynamics::builtin_dof(&name.name) {
         return (source, Some(n));
     }
-    let names = crate::dynamics::BUILTIN_NAMES;
-    let d = Diagnostic::error(
-        format!("no built-in robot model named `{}`", name.name),
-        name.span,
-    )
-    .with_label("unknown model");
-    let d = match crate::syntax::parse::closest(&name.name, names.iter().copied()) {
-        Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-        None => d.with_hint(format!(
-            "built-in models: {}; or use `urdf \"file\" from \"base\" to \"tip\"` or `dh standard {{ … }}`",
-            names.join(", ")
-        )),
-    };
-    lw.sink.push(d);
+    lw.sink.error(Error::UnknownName {
+        kind: NameKind::Model,
+        name: name.name.clone(),
+        span: name.span,
+        candidates: strings(crate::dynamics::BUILTIN_NAMES),
+    });
     (source, None)
 }
 
@@ -86,12 +80,12 @@ fn dh_source(
         "standard" => DhConvention::Standard,
         "modified" => DhConvention::Modified,
         other => {
-            let d = Diagnostic::error(format!("unknown DH convention `{other}`"), convention.span);
-            let d = match crate::syntax::parse::closest(other, ["standard", "modified"]) {
-                Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                None => d.with_hint("write `dh standard` or `dh modified`"),
-            };
-            lw.sink.push(d);
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::DhConvention,
+                name: other.to_string(),
+                span: convention.span,
+                candidates: strings(&["standard", "modified"]),
+            });
             DhConvention::Standard
         }
     };
@@ -103,10 +97,7 @@ fn dh_source(
         .collect();
     let links = rows.iter().filter_map(|l| lower_link(lw, l)).collect();
     if rows.is_empty() {
-        lw.sink.push(
-            Diagnostic::error("a DH robot needs at least one `link { … }`", r.span)
-                .with_hint("add `link { a 0.4 m; alpha 0 deg; d 0 m; theta 0 deg; mass 5 kg; com [0.2, 0, 0] m; inertia [0.01, 0.1, 0.1, 0, 0, 0] kg*m^2 }`"),
-        );
+        lw.sink.error(Error::DhWithoutLinks { span: r.span });
     }
     let source = RobotSource::Dh {
         convention: conv,
@@ -134,24 +125,23 @@ fn robot_items<'a>(
         };
         if key != "link" {
             if let Some((_, first)) = seen.iter().find(|(k, _)| *k == key) {
-                lw.sink.push(
-                    Diagnostic::error(
-                        format!("`{key}` is given twice for robot `{}`", robot.name),
-                        span,
-                    )
-                    .with_secondary(*first, "first given here"),
-                );
+                lw.sink.error(Error::Duplicate {
+                    what: Duplicated::RobotItem {
+                        key: key.to_string(),
+                        robot: robot.name.clone(),
+                    },
+                    span,
+                    first: *first,
+                });
                 continue;
             }
             seen.push((key, span));
         }
         match item {
-            ast::RobotItem::Link(l) if !is_dh => lw.sink.push(
-                Diagnostic::error("`link` rows belong to a DH robot", l.span).with_hint(format!(
-                    "declare the robot as `robot {}: dh standard {{ … }}`",
-                    robot.name
-                )),
-            ),
+            ast::RobotItem::Link(l) if !is_dh => lw.sink.error(Error::LinkOutsideDh {
+                robot: robot.name.clone(),
+                span: l.span,
+            }),
             ast::RobotItem::Link(_) => {}
             ast::RobotItem::Payload(p) => {
                 if let Some(pl) = lower_payload(lw, p) {
@@ -173,14 +163,11 @@ fn robot_items<'a>(
 fn lower_modes(lw: &mut Lower, robot: &mut model::Robot, modes: &[ast::Mode]) {
     for m in modes {
         if let Some(prev) = robot.modes.iter().find(|x| x.name == m.name.name) {
-            let first = prev.span;
-            lw.sink.push(
-                Diagnostic::error(
-                    format!("power-saving mode `{}` is declared twice", m.name.name),
-                    m.name.span,
-                )
-                .with_secondary(first, "first declared here"),
-            );
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Mode(m.name.name.clone()),
+                span: m.name.span,
+                first: prev.span,
+            });
             continue;
         }
         let idle = lw.sink.scalar(&m.after, Quantity::Time);
@@ -218,25 +205,26 @@ fn robot_property<'a>(
                 robot.home = lw.sink.flat_in(v, None, Quantity::JointPosition);
                 return Some(v);
             } else if !matches!(p.value, ast::PropValue::Value(ast::Value::Vector(_))) {
-                lw.sink.push(
-                    Diagnostic::error("`home` is a vector of joint values", p.span)
-                        .with_hint("write e.g. `home [0, 45, 180, 0, 45, 0] deg`"),
-                );
+                lw.sink.error(Error::Expected {
+                    expected: Expected::HomeVector,
+                    span: p.span,
+                });
             }
         }
         "gravity" => match value(lw, p) {
             Some(ast::Value::Vector(v)) => {
-                if let Some(g) = lw.sink.fixed(v, 3, Quantity::LinearAcceleration, "gravity") {
+                let q = Quantity::LinearAcceleration;
+                if let Some(g) = lw.sink.fixed(v, 3, q, VectorOf::Gravity) {
                     robot.gravity = [g[0], g[1], g[2]];
                 }
             }
-            Some(other) => lw.sink.push(Diagnostic::error(
-                "gravity is a vector `[x, y, z] m/s^2`",
-                other.span(),
-            )),
+            Some(other) => lw.sink.error(Error::Expected {
+                expected: Expected::Vector(VectorOf::Gravity),
+                span: other.span(),
+            }),
             None => {}
         },
-        _ => unknown_key(lw, &p.key, "robot parameter", ROBOT_ITEMS),
+        _ => unknown_key(lw, &p.key, Section::Robot, ROBOT_ITEMS),
     }
     None
 }
@@ -275,16 +263,15 @@ fn check_joint_counts(
         if let Some(c) = count
             && c != n
         {
-            lw.sink.push(
-                Diagnostic::error(
-                    format!(
-                        "`{what}` has {c} values but robot `{}` has {n} joints",
-                        robot.name
-                    ),
-                    value_span(r, what).or(span).unwrap_or(r.span),
-                )
-                .with_hint(format!("give one value for every joint, or {n} values")),
-            );
+            lw.sink.error(Error::CountMismatch {
+                what: Counted::JointList {
+                    key: what.to_string(),
+                    robot: robot.name.clone(),
+                    joints: n,
+                },
+                found: c,
+                span: value_span(r, what).or(span).unwrap_or(r.span),
+            });
         }
     }
 }
@@ -319,7 +306,7 @@ pub(super) fn check_in_limits(
     limits: Option<&[(f64, f64)]>,
     q: &[f64],
     span: Span,
-    what: &str,
+    what: Posed,
 ) -> bool {
     let Some(limits) = limits else {
         return true;
@@ -332,34 +319,24 @@ pub(super) fn check_in_limits(
                 &robot.source,
                 RobotSource::Dh { links, .. } if links.get(j).is_some_and(|l| l.kind == JointKind::Prismatic)
             );
-            let show = |v: f64| {
-                if angular {
-                    format!("{} deg", super::values::fmt_num(v.to_degrees()))
-                } else {
-                    format!("{} m", super::values::fmt_num(v))
-                }
+            let declared_at = robot
+                .limits
+                .span
+                .filter(|_| robot.limits.position.is_some());
+            let builtin = match &robot.source {
+                RobotSource::Builtin { name } if declared_at.is_none() => Some(name.clone()),
+                _ => None,
             };
-            let mut d = Diagnostic::error(
-                format!(
-                    "{what} puts joint {} at {}, outside its limits [{}, {}]",
-                    j + 1,
-                    show(x),
-                    show(lo),
-                    show(hi)
-                ),
+            lw.sink.error(Error::OutsideLimits {
+                what,
+                joint: j,
+                value: x,
+                limits: (lo, hi),
+                angular,
                 span,
-            )
-            .with_label(format!("joint {} out of range", j + 1));
-            d = match (robot.limits.span, &robot.source) {
-                (Some(ls), _) if robot.limits.position.is_some() => {
-                    d.with_secondary(ls, "limits declared here")
-                }
-                (_, RobotSource::Builtin { name }) => d.with_note(format!(
-                    "these are the limits of the built-in `{name}` model"
-                )),
-                _ => d,
-            };
-            lw.sink.push(d);
+                declared_at,
+                builtin,
+            });
             return false;
         }
     }
@@ -432,7 +409,7 @@ fn lower_drives(lw: &mut Lower, p: &ast::Property) -> Drives {
             _ => unknown_key(
                 lw,
                 &q.key,
-                "motor parameter",
+                Section::Motors,
                 &[
                     "resistance",
                     "torque_constant",
@@ -467,7 +444,7 @@ fn lower_friction(lw: &mut Lower, p: &ast::Property) -> Friction {
                     .sink
                     .non_negative_each(v, &literal(q), "Coulomb friction");
             }
-            _ => unknown_key(lw, &q.key, "friction parameter", &["viscous", "coulomb"]),
+            _ => unknown_key(lw, &q.key, Section::Friction, &["viscous", "coulomb"]),
         }
     }
     f
@@ -504,7 +481,7 @@ fn lower_limits(lw: &mut Lower, p: &ast::Property) -> Limits {
             _ => unknown_key(
                 lw,
                 &q.key,
-                "limit",
+                Section::Limits,
                 &["position", "velocity", "acceleration", "torque"],
             ),
         }
@@ -518,12 +495,11 @@ fn inertia6(lw: &mut Lower, v: &ast::Vector) -> Option<[f64; 6]> {
         [a, b, c] => Some([*a, *b, *c, 0.0, 0.0, 0.0]),
         [a, b, c, d, e, f] => Some([*a, *b, *c, *d, *e, *f]),
         _ => {
-            lw.sink.push(
-                Diagnostic::error(
-                    format!("an inertia has 3 values `[xx, yy, zz]` or 6 `[xx, yy, zz, xy, xz, yz]`, found {}", xs.len()),
-                    v.span,
-                ),
-            );
+            lw.sink.error(Error::CountMismatch {
+                what: Counted::Inertia,
+                found: xs.len(),
+                span: v.span,
+            });
             None
         }
     }
@@ -534,7 +510,7 @@ fn lower_payload(lw: &mut Lower, p: &ast::Payload) -> Option<Payload> {
     let mass = lw.sink.positive(m, p.mass.span, "the payload mass");
     let com = lw
         .sink
-        .fixed(&p.com, 3, Quantity::Length, "a centre of mass");
+        .fixed(&p.com, 3, Quantity::Length, VectorOf::CentreOfMass);
     let inertia = match &p.inertia {
         Some(v) => Some(inertia6(lw, v)?),
         None => None,
@@ -554,10 +530,12 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
         Some(k) if k.name == "revolute" => JointKind::Revolute,
         Some(k) if k.name == "prismatic" => JointKind::Prismatic,
         Some(k) => {
-            lw.sink.push(
-                Diagnostic::error(format!("unknown joint type `{}`", k.name), k.span)
-                    .with_hint("write `link revolute { … }` or `link prismatic { … }`"),
-            );
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::JointType,
+                name: k.name.clone(),
+                span: k.span,
+                candidates: strings(&["revolute", "prismatic"]),
+            });
             return None;
         }
     };
@@ -573,7 +551,7 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
         inertia: [0.0; 6],
         span: l.span,
     };
-    let before = lw.sink.diags.len();
+    let before = lw.sink.errors.len();
     let mut has_mass = false;
     for q in &l.props {
         match q.key.name.as_str() {
@@ -594,26 +572,22 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
                     "theta" => link.theta = v,
                     _ => {
                         has_mass = true;
-                        if v < 0.0 {
-                            lw.sink.push(
-                                Diagnostic::error("a link mass must not be negative", x.span)
-                                    .with_label("negative"),
-                            );
-                        }
+                        let _ = lw.sink.non_negative(Some(v), x.span, "a link mass");
                         link.mass = v;
                     }
                 }
             }
             "com" => match value(lw, q) {
                 Some(ast::Value::Vector(v)) => {
-                    if let Some(c) = lw.sink.fixed(v, 3, Quantity::Length, "a centre of mass") {
+                    let com = VectorOf::CentreOfMass;
+                    if let Some(c) = lw.sink.fixed(v, 3, Quantity::Length, com) {
                         link.com = [c[0], c[1], c[2]];
                     }
                 }
-                Some(other) => lw.sink.push(Diagnostic::error(
-                    "a centre of mass is a vector `[x, y, z] m`",
-                    other.span(),
-                )),
+                Some(other) => lw.sink.error(Error::Expected {
+                    expected: Expected::Vector(VectorOf::CentreOfMass),
+                    span: other.span(),
+                }),
                 None => {}
             },
             "inertia" => match value(lw, q) {
@@ -622,25 +596,22 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
                         link.inertia = i;
                     }
                 }
-                Some(other) => lw.sink.push(Diagnostic::error(
-                    "an inertia is a vector `[xx, yy, zz, xy, xz, yz] kg*m^2`",
-                    other.span(),
-                )),
+                Some(other) => lw.sink.error(Error::Expected {
+                    expected: Expected::Vector(VectorOf::Inertia),
+                    span: other.span(),
+                }),
                 None => {}
             },
             _ => unknown_key(
                 lw,
                 &q.key,
-                "link parameter",
+                Section::Link,
                 &["a", "alpha", "d", "theta", "mass", "com", "inertia"],
             ),
         }
     }
     if !has_mass {
-        lw.sink.push(
-            Diagnostic::error("a DH link needs its `mass`", l.span)
-                .with_hint("add e.g. `mass 5 kg` (write `mass 0 kg` for a massless link)"),
-        );
+        lw.sink.error(Error::LinkWithoutMass { span: l.span });
     }
-    (lw.sink.diags.len() == before).then_some(link)
+    (lw.sink.errors.len() == before).then_some(link)
 }

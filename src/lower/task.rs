@@ -1,8 +1,10 @@
 //! Tasks and their operations: motions, holds and given energy functions, zones, durations.
 
 use super::Lower;
+use super::error::{
+    Counted, Duplicated, Error, Expected, FileKind, JointCountBasis, Posed, Warning,
+};
 use super::robot::check_in_limits;
-use crate::diagnostic::Diagnostic;
 use crate::model::{
     self, DurationBounds, EnergyFunction, OpId, OperationKind, Path, RobotId, TaskId,
 };
@@ -16,17 +18,14 @@ pub(super) fn lower_task(lw: &mut Lower, t: &ast::Task) -> Option<TaskId> {
     let robot_name = t.name.robot.name.clone();
     // Names are unique per robot across tasks and operations (both are precedence targets).
     if let Some(first) = name_span(lw, robot_id, &t.name.name.name) {
-        lw.sink.push(
-            Diagnostic::error(
-                format!(
-                    "`{}` is already a name of robot `{robot_name}`",
-                    t.name.qualified()
-                ),
-                t.name.span,
-            )
-            .with_secondary(first, "first declared here")
-            .with_hint("task and operation names must be unique per robot"),
-        );
+        lw.sink.error(Error::Duplicate {
+            what: Duplicated::Name {
+                name: t.name.qualified(),
+                robot: robot_name,
+            },
+            span: t.name.span,
+            first,
+        });
         return None;
     }
     let task_id = TaskId(lw.tasks.len());
@@ -42,27 +41,21 @@ pub(super) fn lower_task(lw: &mut Lower, t: &ast::Task) -> Option<TaskId> {
         span: t.span,
     });
     if t.ops.is_empty() {
-        lw.sink.push(
-            Diagnostic::error(
-                format!("task `{}` has no operations", t.name.qualified()),
-                t.name.span,
-            )
-            .with_hint("add `move`, `hold` or `op` lines inside `{ … }`"),
-        );
+        lw.sink.error(Error::EmptyTask {
+            task: t.name.qualified(),
+            span: t.name.span,
+        });
     }
     for op in &t.ops {
         if let Some(first) = name_span(lw, robot_id, &op.name.name) {
-            lw.sink.push(
-                Diagnostic::error(
-                    format!(
-                        "`{robot_name}.{}` is already a name of robot `{robot_name}`",
-                        op.name.name
-                    ),
-                    op.name.span,
-                )
-                .with_secondary(first, "first declared here")
-                .with_hint("task and operation names must be unique per robot"),
-            );
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Name {
+                    name: format!("{robot_name}.{}", op.name.name),
+                    robot: robot_name.clone(),
+                },
+                span: op.name.span,
+                first,
+            });
             continue;
         }
         // An invalid operation (already reported) is kept as a placeholder so that
@@ -110,7 +103,7 @@ fn check_continuity(lw: &mut Lower, task: TaskId) {
         a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9)
     };
     let mut at: Option<Vec<f64>> = home.clone();
-    let mut where_from = "the home pose";
+    let mut after_motion = false;
     let mut warnings = Vec::new();
     let mut last_span = None;
     for id in &t.ops {
@@ -122,17 +115,14 @@ fn check_continuity(lw: &mut Lower, task: TaskId) {
                 if let (Some(cur), Some(first), Some(span)) = (&at, points.first(), spans.first())
                     && !same(cur, first)
                 {
-                    warnings.push(
-                        Diagnostic::warning(
-                            format!("`{}` does not start at {where_from}", op.qualified_name()),
-                            *span,
-                        )
-                        .with_label("the robot is elsewhere when this motion starts")
-                        .with_hint("start each motion where the previous one ends (`home` for a task's first motion)"),
-                    );
+                    warnings.push(Warning::MotionStartsElsewhere {
+                        op: op.qualified_name(),
+                        after_motion,
+                        span: *span,
+                    });
                 }
                 at = points.last().cloned();
-                where_from = "the end of the previous motion";
+                after_motion = true;
                 last_span = spans.last().copied();
             }
             OperationKind::Hold { .. } => {}
@@ -145,19 +135,13 @@ fn check_continuity(lw: &mut Lower, task: TaskId) {
     if let (Some(cur), Some(h), Some(span)) = (&at, &home, last_span)
         && !same(cur, h)
     {
-        warnings.push(
-            Diagnostic::warning(
-                format!("task `{qualified}` does not end at the home pose"),
-                span,
-            )
-            .with_label("the last motion ends here")
-            .with_hint(
-                "a task starts and ends at the robot's home pose; end the last motion at `home`",
-            ),
-        );
+        warnings.push(Warning::TaskEndsElsewhere {
+            task: qualified,
+            span,
+        });
     }
     for w in warnings {
-        lw.sink.push(w);
+        lw.sink.warn(w);
     }
 }
 
@@ -171,13 +155,13 @@ fn lower_op(
     robot: RobotId,
     task: TaskId,
 ) -> Option<model::Operation> {
-    let before = lw.sink.diags.len();
+    let before = lw.sink.errors.len();
     let kind = match &op.kind {
         ast::OpKind::Move(ast::PathSpec::Through(v)) => {
             waypoints(lw, robot, v).map(OperationKind::Move)
         }
         ast::OpKind::Move(ast::PathSpec::From { file, time, joints }) => {
-            let path = lw.check_readable(file, "trajectory file");
+            let path = lw.check_readable(file, FileKind::Trajectory);
             let time_scale = scale(lw, time.as_ref(), Quantity::Time);
             let joint_scale = scale(lw, joints.as_ref(), Quantity::JointPosition);
             match (time_scale, joint_scale) {
@@ -211,7 +195,7 @@ fn lower_op(
         }
     }
     let duration = durations(lw, &op.durations);
-    if lw.sink.diags.len() > before {
+    if lw.sink.errors.len() > before {
         return None;
     }
     let robot_name = lw
@@ -232,19 +216,9 @@ fn lower_op(
 }
 
 fn scale(lw: &mut Lower, u: Option<&ast::Unit>, q: Quantity) -> Option<f64> {
-    let Some(u) = u else { return Some(1.0) };
-    let v = lw.sink.unit(u)?;
-    if q.accepts().contains(&v.dim) {
-        Some(v.factor)
-    } else {
-        lw.sink.push(
-            Diagnostic::error(
-                format!("wrong unit: expected {}, found `{}`", q.describe(), u.text),
-                u.span,
-            )
-            .with_label(format!("this is {}", super::values::name_of(v.dim))),
-        );
-        None
+    match u {
+        Some(u) => lw.sink.unit_of(u, q),
+        None => Some(1.0),
     }
 }
 
@@ -268,14 +242,11 @@ fn waypoints(lw: &mut Lower, robot: RobotId, v: &ast::Vector) -> Option<Path> {
                     spans.push(*s);
                 }
                 None => {
-                    lw.sink.push(
-                        Diagnostic::error(format!("robot `{}` has no home pose", r.name), *s)
-                            .with_label("`home` used here")
-                            .with_secondary(r.span, "robot declared here")
-                            .with_hint(
-                                "declare it in the robot, e.g. `home [0, 0, 0, 0, 0, 0] deg`",
-                            ),
-                    );
+                    lw.sink.error(Error::NoHomePose {
+                        robot: r.name.clone(),
+                        span: *s,
+                        robot_span: r.span,
+                    });
                     ok = false;
                 }
             },
@@ -283,31 +254,26 @@ fn waypoints(lw: &mut Lower, robot: RobotId, v: &ast::Vector) -> Option<Path> {
                 Some(q) => {
                     // The joint count: known for built-in and DH robots; for a URDF robot,
                     // the length of its home pose, else of the first waypoint.
-                    let (expected, basis) = match (r.dof, &r.home, points.first()) {
-                        (Some(n), _, _) => (Some(n), format!("robot `{}` has {n} joints", r.name)),
-                        (None, Some(h), _) => (
-                            Some(h.len()),
-                            format!("the home pose of `{}` has {}", r.name, h.len()),
-                        ),
-                        (None, None, Some(p)) => {
-                            (Some(p.len()), format!("the first waypoint has {}", p.len()))
+                    let expected = match (r.dof, &r.home, points.first()) {
+                        (Some(n), _, _) => Some((n, JointCountBasis::Robot(r.name.clone()))),
+                        (None, Some(h), _) => {
+                            Some((h.len(), JointCountBasis::Home(r.name.clone())))
                         }
-                        (None, None, None) => (None, String::new()),
+                        (None, None, Some(p)) => Some((p.len(), JointCountBasis::FirstWaypoint)),
+                        (None, None, None) => None,
                     };
-                    if let Some(n) = expected
+                    if let Some((n, basis)) = expected
                         && q.len() != n
                     {
-                        lw.sink.push(
-                            Diagnostic::error(
-                                format!("this waypoint has {} values but {basis}", q.len()),
-                                w.span,
-                            )
-                            .with_label(format!("{} values", q.len())),
-                        );
+                        lw.sink.error(Error::CountMismatch {
+                            what: Counted::Waypoint { expected: n, basis },
+                            found: q.len(),
+                            span: w.span,
+                        });
                         ok = false;
                         continue;
                     }
-                    if !check_in_limits(lw, &r, limits.as_deref(), &q, w.span, "this waypoint") {
+                    if !check_in_limits(lw, &r, limits.as_deref(), &q, w.span, Posed::Waypoint) {
                         ok = false;
                     }
                     points.push(q);
@@ -316,27 +282,20 @@ fn waypoints(lw: &mut Lower, robot: RobotId, v: &ast::Vector) -> Option<Path> {
                 None => ok = false,
             },
             ast::Value::Quantity(q) => {
-                lw.sink.push(
-                    Diagnostic::error("a waypoint is a vector of joint values or `home`", q.span)
-                        .with_hint("write the path as `through [home, [0, 45, 90, 0, 0, 0]] deg`"),
-                );
+                lw.sink.error(Error::Expected {
+                    expected: Expected::Waypoint,
+                    span: q.span,
+                });
                 ok = false;
             }
         }
     }
     if ok && points.len() < 2 {
-        lw.sink.push(
-            Diagnostic::error(
-                format!(
-                    "a motion needs at least two waypoints, found {}",
-                    points.len()
-                ),
-                v.span,
-            )
-            .with_hint(
-                "start the path where the previous operation ends, e.g. `through [home, [..]] deg`",
-            ),
-        );
+        lw.sink.error(Error::CountMismatch {
+            what: Counted::Waypoints,
+            found: points.len(),
+            span: v.span,
+        });
         ok = false;
     }
     ok.then_some(Path::Waypoints { points, spans })
@@ -356,10 +315,7 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
                         if let Some(&(prev, _)) = pts.last()
                             && dv <= prev
                         {
-                            lw.sink.push(
-                                Diagnostic::error("table durations must increase strictly", d.span)
-                                    .with_label("not longer than the previous duration"),
-                            );
+                            lw.sink.error(Error::TableNotIncreasing { span: d.span });
                             ok = false;
                         }
                         pts.push((dv, ev));
@@ -368,10 +324,7 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
                 }
             }
             if points.is_empty() {
-                lw.sink.push(Diagnostic::error(
-                    "an energy table needs at least one point",
-                    *span,
-                ));
+                lw.sink.error(Error::EmptyTable { span: *span });
                 ok = false;
             }
             ok.then_some(EnergyFunction::Table(pts))
@@ -389,10 +342,7 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
                     Some((s, sp)) => match s.parse::<i32>() {
                         Ok(k) if (-9..=9).contains(&k) => k,
                         _ => {
-                            lw.sink.push(Diagnostic::error(
-                                "the exponent of `d` must be an integer from -9 to 9",
-                                *sp,
-                            ));
+                            lw.sink.error(Error::ExponentRange { span: *sp });
                             ok = false;
                             continue;
                         }
@@ -404,11 +354,11 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
                 };
                 let c = if t.negative { -c } else { c };
                 if let Some(i) = out.iter().position(|(kk, _)| *kk == k) {
-                    lw.sink.push(
-                        Diagnostic::error(format!("two terms with d^{k}"), t.span)
-                            .with_secondary(spans[i], "the first one")
-                            .with_hint("add the coefficients into one term"),
-                    );
+                    lw.sink.error(Error::Duplicate {
+                        what: Duplicated::PolyTerm(k),
+                        span: t.span,
+                        first: spans[i],
+                    });
                     ok = false;
                     continue;
                 }
@@ -421,10 +371,9 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
             let hi = lw.sink.positive(hi, max.span, "the longest duration");
             let (lo, hi) = (lo?, hi?);
             if lo > hi {
-                lw.sink.push(
-                    Diagnostic::error("the duration range is empty", min.span.join(max.span))
-                        .with_label("the shortest duration exceeds the longest"),
-                );
+                lw.sink.error(Error::EmptyDurationRange {
+                    span: min.span.join(max.span),
+                });
                 ok = false;
             }
             out.sort_by_key(|(k, _)| *k);
@@ -442,40 +391,22 @@ fn coefficient(lw: &mut Lower, c: &ast::Quantity, k: i32) -> Option<f64> {
     let n = lw.sink.number(&c.number, c.number_span)?;
     let kk = i8::try_from(k).unwrap_or(0);
     let want = Dim([1, 2, -2, 0, 0]).times(Dim::TIME.pow(-kk));
-    let example = match k {
-        0 => "J".to_string(),
-        1 => "J/s".to_string(),
-        -1 => "J*s".to_string(),
-        k if k > 0 => format!("J/s^{k}"),
-        k => format!("J*s^{}", -k),
-    };
     let Some(u) = &c.unit else {
-        lw.sink.push(
-            Diagnostic::error(
-                format!("missing unit: the coefficient of d^{k} is in {example}"),
-                c.span,
-            )
-            .with_label("no unit")
-            .with_hint(format!(
-                "E(d) is in J and d in s, so write e.g. `{} {example}`",
-                c.number
-            )),
-        );
+        lw.sink.error(Error::MissingCoefficientUnit {
+            k,
+            number: c.number.clone(),
+            span: c.span,
+        });
         return None;
     };
     let v = lw.sink.unit(u)?;
     if v.dim != want {
-        lw.sink.push(
-            Diagnostic::error(
-                format!(
-                    "wrong unit: the coefficient of d^{k} must be in {example}, found `{}`",
-                    u.text
-                ),
-                u.span,
-            )
-            .with_label(format!("this is {}", super::values::name_of(v.dim)))
-            .with_hint("each term c * d^k must be an energy, with d in s"),
-        );
+        lw.sink.error(Error::WrongCoefficientUnit {
+            k,
+            unit: u.text.clone(),
+            found: v.dim,
+            span: u.span,
+        });
         return None;
     }
     Some(n * v.factor)
@@ -490,13 +421,14 @@ fn durations(lw: &mut Lower, clauses: &[ast::DurationClause]) -> Option<Duration
                slot: &mut Option<f64>,
                sp: &mut Option<Span>,
                q: &ast::Quantity,
-               what: &str|
+               shortest: bool|
      -> bool {
         if let Some(first) = *sp {
-            lw.sink.push(
-                Diagnostic::error(format!("the {what} duration is given twice"), q.span)
-                    .with_secondary(first, "first given here"),
-            );
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::DurationBound { shortest },
+                span: q.span,
+                first,
+            });
             return false;
         }
         let v = lw.sink.scalar(q, Quantity::Time);
@@ -512,25 +444,18 @@ fn durations(lw: &mut Lower, clauses: &[ast::DurationClause]) -> Option<Duration
     for c in clauses {
         match c {
             ast::DurationClause::Range(a, z, _) => {
-                ok &= set(lw, &mut b.min, &mut min_span, a, "shortest");
-                ok &= set(lw, &mut b.max, &mut max_span, z, "longest");
+                ok &= set(lw, &mut b.min, &mut min_span, a, true);
+                ok &= set(lw, &mut b.max, &mut max_span, z, false);
             }
-            ast::DurationClause::AtLeast(a, _) => {
-                ok &= set(lw, &mut b.min, &mut min_span, a, "shortest")
-            }
-            ast::DurationClause::AtMost(z, _) => {
-                ok &= set(lw, &mut b.max, &mut max_span, z, "longest")
-            }
+            ast::DurationClause::AtLeast(a, _) => ok &= set(lw, &mut b.min, &mut min_span, a, true),
+            ast::DurationClause::AtMost(z, _) => ok &= set(lw, &mut b.max, &mut max_span, z, false),
         }
     }
     if let (Some(lo), Some(hi), Some(ls), Some(hs)) = (b.min, b.max, min_span, max_span)
         && lo > hi
     {
-        lw.sink.push(
-            Diagnostic::error("the duration bounds are contradictory", ls)
-                .with_label("the shortest duration")
-                .with_secondary(hs, "exceeds the longest"),
-        );
+        lw.sink
+            .error(Error::ContradictoryDurations { min: ls, max: hs });
         ok = false;
     }
     ok.then_some(b)

@@ -1,28 +1,35 @@
 //! Literals to SI numbers: parses numbers, checks each literal's unit against the quantity it
-//! must measure, and reports a diagnostic at the literal (or its unit) when it does not fit.
+//! must measure, and reports an [`Error`] at the literal (or its unit) when it does not fit.
 
-use crate::diagnostic::Diagnostic;
+use super::error::{Counted, Error, Expected, Rule, UnitOwner, VectorOf, Warning};
 use crate::model::PerJoint;
 use crate::span::Span;
 use crate::syntax::ast::{Quantity as Lit, Unit, Value, Vector};
 use crate::units::{self, Dim, Quantity, UnitError};
 
-/// Collects diagnostics while lowering.
+/// Collects what lowering reports, in order.
 #[derive(Debug, Default)]
 pub struct Sink {
-    /// Everything reported so far, in order.
-    pub diags: Vec<Diagnostic>,
+    /// Errors reported so far.
+    pub errors: Vec<Error>,
+    /// Warnings reported so far.
+    pub warnings: Vec<Warning>,
 }
 
 impl Sink {
-    /// Reports a diagnostic.
-    pub fn push(&mut self, d: Diagnostic) {
-        self.diags.push(d);
+    /// Reports an error.
+    pub fn error(&mut self, e: Error) {
+        self.errors.push(e);
+    }
+
+    /// Reports a warning.
+    pub fn warn(&mut self, w: Warning) {
+        self.warnings.push(w);
     }
 
     /// Whether an error has been reported.
     pub fn has_errors(&self) -> bool {
-        self.diags.iter().any(|d| d.is_error())
+        !self.errors.is_empty()
     }
 
     /// Parses a number as written.
@@ -30,10 +37,10 @@ impl Sink {
         match text.parse::<f64>() {
             Ok(v) if v.is_finite() => Some(v),
             _ => {
-                self.push(Diagnostic::error(
-                    format!("the number `{text}` is out of range"),
+                self.error(Error::NumberOutOfRange {
+                    text: text.to_string(),
                     span,
-                ));
+                });
                 None
             }
         }
@@ -43,59 +50,39 @@ impl Sink {
     pub fn unit(&mut self, u: &Unit) -> Option<units::UnitValue> {
         match units::parse_unit(&u.text) {
             Ok(v) => Some(v),
-            Err(e) => {
-                let (span, hint) = match &e {
-                    UnitError::Unknown {
-                        name,
-                        at,
-                        suggestion,
-                    } => {
-                        let s = Span::new(u.span.file, u.span.start as usize + at, 0);
-                        let s = Span::new(s.file, s.start as usize, s.start as usize + name.len());
-                        let hint = match suggestion {
-                            Some(sug) => format!("did you mean `{sug}`?"),
-                            None => "known units: s, ms, min, h, deg, rad, rev, m, cm, mm, kg, g, A, \
-                                     mA, N, J, kJ, Wh, W, kW, V, ohm, mohm, %; combine them with `*`, \
-                                     `/` and `^`"
-                                .to_string(),
-                        };
-                        (s, hint)
+            Err(error) => {
+                let span = match &error {
+                    UnitError::Unknown { name, at, .. } => {
+                        let start = u.span.start as usize + at;
+                        Span::new(u.span.file, start, start + name.len())
                     }
-                    UnitError::PercentInProduct => (
-                        u.span,
-                        "write a percentage alone, as in `50 %`; a cycle bound relative to the \
-                         minimum is written `110% min`"
-                            .to_string(),
-                    ),
-                    UnitError::BadExponent { .. } => (
-                        u.span,
-                        "write an exponent such as `^2` or `^-1`".to_string(),
-                    ),
+                    UnitError::PercentInProduct | UnitError::BadExponent { .. } => u.span,
                 };
-                self.push(
-                    Diagnostic::error(e.to_string(), span)
-                        .with_label("in this unit")
-                        .with_hint(hint),
-                );
+                self.error(Error::Unit { error, span });
                 None
             }
         }
     }
 
+    /// Checks a unit against quantity `q`: `Some(factor)` when it fits.
+    pub fn unit_of(&mut self, u: &Unit, q: Quantity) -> Option<f64> {
+        let uv = self.unit(u)?;
+        if q.accepts().contains(&uv.dim) {
+            return Some(uv.factor);
+        }
+        self.error(Error::WrongUnit {
+            expected: q,
+            unit: u.text.clone(),
+            found: uv.dim,
+            span: u.span,
+            applies_to: None,
+        });
+        None
+    }
+
     /// Checks a vector's trailing unit once (rather than once per element).
     pub fn unit_fits(&mut self, u: &Unit, q: Quantity) -> bool {
-        let Some(uv) = self.unit(u) else { return false };
-        if q.accepts().contains(&uv.dim) {
-            return true;
-        }
-        self.push(
-            Diagnostic::error(
-                format!("wrong unit: expected {}, found `{}`", q.describe(), u.text),
-                u.span,
-            )
-            .with_label(format!("this is {}", name_of(uv.dim))),
-        );
-        false
+        self.unit_of(u, q).is_some()
     }
 
     /// A scalar literal of quantity `q`; `inherited` is a vector's trailing unit.
@@ -103,14 +90,11 @@ impl Sink {
         let n = self.number(&lit.number, lit.number_span)?;
         let unit = match (&lit.unit, inherited) {
             (Some(own), Some(outer)) => {
-                self.push(
-                    Diagnostic::error(
-                        "this value has a unit of its own and a vector unit",
-                        own.span,
-                    )
-                    .with_secondary(outer.span, "the vector's unit")
-                    .with_hint("write the unit either after every value or once after `]`"),
-                );
+                self.error(Error::UnitTwice {
+                    inner: UnitOwner::Value,
+                    span: own.span,
+                    outer: outer.span,
+                });
                 return None;
             }
             (Some(u), None) | (None, Some(u)) => Some(u),
@@ -120,37 +104,22 @@ impl Sink {
             if q.accepts().contains(&Dim::ONE) {
                 return Some(n);
             }
-            self.push(
-                Diagnostic::error(format!("missing unit: expected {}", q.describe()), lit.span)
-                    .with_label("no unit")
-                    .with_hint(format!(
-                        "write the unit after the number, e.g. `{} {}`",
-                        lit.number,
-                        q.example_unit()
-                    )),
-            );
+            self.error(Error::MissingUnit {
+                expected: q,
+                number: lit.number.clone(),
+                span: lit.span,
+            });
             return None;
         };
         let uv = self.unit(unit)?;
         if !q.accepts().contains(&uv.dim) {
-            let found = name_of(uv.dim);
-            let d = Diagnostic::error(
-                format!(
-                    "wrong unit: expected {}, found `{}`",
-                    q.describe(),
-                    unit.text
-                ),
-                if lit.unit.is_some() {
-                    lit.span
-                } else {
-                    unit.span
-                },
-            )
-            .with_label(format!("this is {found}"));
-            self.push(if lit.unit.is_none() {
-                d.with_secondary(lit.span, "applies to this value")
-            } else {
-                d
+            let own = lit.unit.is_some();
+            self.error(Error::WrongUnit {
+                expected: q,
+                unit: unit.text.clone(),
+                found: uv.dim,
+                span: if own { lit.span } else { unit.span },
+                applies_to: (!own).then_some(lit.span),
             });
             return None;
         }
@@ -185,10 +154,10 @@ impl Sink {
                     None => ok = false,
                 },
                 other => {
-                    self.push(
-                        Diagnostic::error(format!("expected {} here", q.describe()), other.span())
-                            .with_label("not a number"),
-                    );
+                    self.error(Error::Expected {
+                        expected: Expected::Quantity(q),
+                        span: other.span(),
+                    });
                     ok = false;
                 }
             }
@@ -197,16 +166,14 @@ impl Sink {
     }
 
     /// A flat vector with exactly `n` elements.
-    pub fn fixed(&mut self, v: &Vector, n: usize, q: Quantity, what: &str) -> Option<Vec<f64>> {
+    pub fn fixed(&mut self, v: &Vector, n: usize, q: Quantity, of: VectorOf) -> Option<Vec<f64>> {
         let xs = self.flat_in(v, None, q)?;
         if xs.len() != n {
-            self.push(
-                Diagnostic::error(
-                    format!("{what} needs {n} values, found {}", xs.len()),
-                    v.span,
-                )
-                .with_label(format!("{} values", xs.len())),
-            );
+            self.error(Error::CountMismatch {
+                what: Counted::Vector { of, expected: n },
+                found: xs.len(),
+                span: v.span,
+            });
             return None;
         }
         Some(xs)
@@ -220,14 +187,11 @@ impl Sink {
     ) -> Option<Option<&'a Unit>> {
         match (&v.unit, inherited) {
             (Some(own), Some(outer)) => {
-                self.push(
-                    Diagnostic::error(
-                        "this vector has a unit of its own and an outer unit",
-                        own.span,
-                    )
-                    .with_secondary(outer.span, "the outer unit")
-                    .with_hint("write the unit once, after the outermost `]`"),
-                );
+                self.error(Error::UnitTwice {
+                    inner: UnitOwner::Vector,
+                    span: own.span,
+                    outer: outer.span,
+                });
                 None
             }
             (Some(u), None) | (None, Some(u)) => Some(Some(u)),
@@ -241,7 +205,29 @@ impl Sink {
             Value::Quantity(lit) => self.scalar(lit, q).map(PerJoint::All),
             Value::Vector(vec) => self.flat_in(vec, None, q).map(PerJoint::Each),
             Value::Home(s) => {
-                self.push(Diagnostic::error(format!("expected {}", q.describe()), *s));
+                self.error(Error::Expected {
+                    expected: Expected::QuantityNotHome(q),
+                    span: *s,
+                });
+                None
+            }
+        }
+    }
+
+    /// One range `[lo, hi]` from its values; `None` (reported) unless two, increasing.
+    fn pair(&mut self, xs: Vec<f64>, span: Span) -> Option<(f64, f64)> {
+        match xs.as_slice() {
+            [lo, hi] if lo < hi => Some((*lo, *hi)),
+            [_, _] => {
+                self.error(Error::EmptyRange { span });
+                None
+            }
+            _ => {
+                self.error(Error::CountMismatch {
+                    what: Counted::Range,
+                    found: xs.len(),
+                    span,
+                });
                 None
             }
         }
@@ -250,35 +236,16 @@ impl Sink {
     /// Position limits: `[lo, hi] deg` for all joints, or `[[lo, hi], …] deg` per joint.
     pub fn ranges(&mut self, v: &Value, q: Quantity) -> Option<PerJoint<(f64, f64)>> {
         let Value::Vector(vec) = v else {
-            self.push(
-                Diagnostic::error("a position limit is a range `[min, max]`", v.span())
-                    .with_hint("write `position [-160, 160] deg`, or one `[min, max]` per joint"),
-            );
+            self.error(Error::Expected {
+                expected: Expected::Range,
+                span: v.span(),
+            });
             return None;
         };
         let nested = vec.items.iter().any(|i| matches!(i, Value::Vector(_)));
-        let pair = |s: &mut Sink, xs: Vec<f64>, span: Span| -> Option<(f64, f64)> {
-            match xs.as_slice() {
-                [lo, hi] if lo < hi => Some((*lo, *hi)),
-                [_, _] => {
-                    s.push(
-                        Diagnostic::error("the lower limit must be below the upper limit", span)
-                            .with_label("empty range"),
-                    );
-                    None
-                }
-                _ => {
-                    s.push(Diagnostic::error(
-                        format!("a range has two values `[min, max]`, found {}", xs.len()),
-                        span,
-                    ));
-                    None
-                }
-            }
-        };
         if !nested {
             let xs = self.flat_in(vec, None, q)?;
-            return pair(self, xs, vec.span).map(PerJoint::All);
+            return self.pair(xs, vec.span).map(PerJoint::All);
         }
         let unit = self.outer_unit(vec, None)?;
         if let Some(u) = unit
@@ -293,17 +260,17 @@ impl Sink {
                 Value::Vector(inner) => {
                     match self
                         .flat_in(inner, unit, q)
-                        .and_then(|xs| pair(self, xs, inner.span))
+                        .and_then(|xs| self.pair(xs, inner.span))
                     {
                         Some(p) => out.push(p),
                         None => ok = false,
                     }
                 }
                 other => {
-                    self.push(Diagnostic::error(
-                        "expected a range `[min, max]` for each joint",
-                        other.span(),
-                    ));
+                    self.error(Error::Expected {
+                        expected: Expected::RangePerJoint,
+                        span: other.span(),
+                    });
                     ok = false;
                 }
             }
@@ -314,53 +281,58 @@ impl Sink {
     /// A whole number within `lo..=hi`.
     pub fn count(&mut self, lit: &Lit, lo: usize, hi: usize) -> Option<usize> {
         if let Some(u) = &lit.unit {
-            self.push(
-                Diagnostic::error("expected a whole number without a unit", u.span)
-                    .with_label("remove this unit"),
-            );
+            self.error(Error::Expected {
+                expected: Expected::WholeNumberNoUnit,
+                span: u.span,
+            });
             return None;
         }
         match lit.number.parse::<usize>() {
             Ok(n) if (lo..=hi).contains(&n) => Some(n),
             _ => {
-                self.push(Diagnostic::error(
-                    format!(
-                        "expected a whole number from {lo} to {hi}, found `{}`",
-                        lit.number
-                    ),
-                    lit.span,
-                ));
+                self.error(Error::Expected {
+                    expected: Expected::WholeNumber {
+                        lo,
+                        hi,
+                        found: lit.number.clone(),
+                    },
+                    span: lit.span,
+                });
                 None
             }
         }
     }
 
     /// Reports an error unless `x > 0`.
-    pub fn positive(&mut self, x: Option<f64>, span: Span, what: &str) -> Option<f64> {
-        let x = x?;
-        if x > 0.0 {
-            Some(x)
-        } else {
-            self.push(
-                Diagnostic::error(format!("{what} must be positive"), span)
-                    .with_label(if x == 0.0 { "zero" } else { "negative" }),
-            );
-            None
-        }
+    pub fn positive(&mut self, x: Option<f64>, span: Span, what: &'static str) -> Option<f64> {
+        self.check_one(x, span, what, Rule::Positive)
     }
 
     /// Reports an error unless `x >= 0`.
-    pub fn non_negative(&mut self, x: Option<f64>, span: Span, what: &str) -> Option<f64> {
+    pub fn non_negative(&mut self, x: Option<f64>, span: Span, what: &'static str) -> Option<f64> {
+        self.check_one(x, span, what, Rule::NonNegative)
+    }
+
+    fn check_one(
+        &mut self,
+        x: Option<f64>,
+        span: Span,
+        what: &'static str,
+        rule: Rule,
+    ) -> Option<f64> {
         let x = x?;
-        if x >= 0.0 {
-            Some(x)
-        } else {
-            self.push(
-                Diagnostic::error(format!("{what} must not be negative"), span)
-                    .with_label("negative"),
-            );
-            None
+        if rule.holds(x) {
+            return Some(x);
         }
+        self.error(Error::OutOfRange {
+            what,
+            rule,
+            per_joint: false,
+            joint: None,
+            value: x,
+            span,
+        });
+        None
     }
 
     /// Reports an error unless every value of a per-joint value is positive; `at` is the
@@ -369,9 +341,9 @@ impl Sink {
         &mut self,
         v: Option<PerJoint<f64>>,
         at: &Value,
-        what: &str,
+        what: &'static str,
     ) -> Option<PerJoint<f64>> {
-        self.check_each(v, at, what, |x| x > 0.0, "positive")
+        self.check_each(v, at, what, Rule::Positive)
     }
 
     /// Reports an error unless every value of a per-joint value is non-negative.
@@ -379,49 +351,47 @@ impl Sink {
         &mut self,
         v: Option<PerJoint<f64>>,
         at: &Value,
-        what: &str,
+        what: &'static str,
     ) -> Option<PerJoint<f64>> {
-        self.check_each(v, at, what, |x| x >= 0.0, "non-negative")
+        self.check_each(v, at, what, Rule::NonNegative)
     }
 
     fn check_each(
         &mut self,
         v: Option<PerJoint<f64>>,
         at: &Value,
-        what: &str,
-        ok: impl Fn(f64) -> bool,
-        word: &str,
+        what: &'static str,
+        rule: Rule,
     ) -> Option<PerJoint<f64>> {
         let v = v?;
         let bad = match &v {
-            PerJoint::All(x) => (!ok(*x)).then_some(None),
-            PerJoint::Each(xs) => xs.iter().position(|x| !ok(*x)).map(Some),
+            PerJoint::All(x) => (!rule.holds(*x)).then_some(None),
+            PerJoint::Each(xs) => xs.iter().position(|x| !rule.holds(*x)).map(Some),
         };
-        match bad {
-            None => Some(v),
-            Some(j) => {
-                let msg = match j {
-                    Some(j) => format!(
-                        "{what} must be {word}, but joint {} has {}",
-                        j + 1,
-                        fmt_num(v.get(j).unwrap_or(0.0))
-                    ),
-                    None => format!("{what} must be {word}"),
-                };
-                let span = match (j, at) {
-                    (Some(j), Value::Vector(vec)) => {
-                        vec.items.get(j).map_or(vec.span, |i| i.span())
-                    }
-                    _ => at.span(),
-                };
-                let label = if v.get(j.unwrap_or(0)).is_some_and(|x| x == 0.0) {
-                    "zero"
-                } else {
-                    "negative"
-                };
-                self.push(Diagnostic::error(msg, span).with_label(label));
-                None
-            }
+        let Some(joint) = bad else {
+            return Some(v);
+        };
+        let span = match (joint, at) {
+            (Some(j), Value::Vector(vec)) => vec.items.get(j).map_or(vec.span, |i| i.span()),
+            _ => at.span(),
+        };
+        self.error(Error::OutOfRange {
+            what,
+            rule,
+            per_joint: true,
+            joint,
+            value: v.get(joint.unwrap_or(0)).unwrap_or(0.0),
+            span,
+        });
+        None
+    }
+}
+
+impl Rule {
+    fn holds(self, x: f64) -> bool {
+        match self {
+            Rule::Positive => x > 0.0,
+            Rule::NonNegative => x >= 0.0,
         }
     }
 }
