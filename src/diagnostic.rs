@@ -3,7 +3,8 @@
 //! In: [`Diagnostic`]s (a message, a primary [`Span`], optional secondary labels, notes and a
 //! hint) and the [`SourceMap`] they point into. Out: rendered text, `file:line:col` first, the
 //! source line with a marker under the span, through codespan-reporting. Every stage builds
-//! `Diagnostic` values; only this module talks to the renderer.
+//! `Diagnostic` values; only this module talks to the renderer. [`closest`] is the did-you-mean
+//! helper every stage's hints use.
 
 use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label};
 use codespan_reporting::files::SimpleFiles;
@@ -100,6 +101,21 @@ impl Diagnostic {
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
     }
+}
+
+/// The candidate closest to `word`, if it is close enough to be a likely misspelling.
+pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let mut best: Option<(f64, &str)> = None;
+    for c in candidates {
+        if c == word {
+            continue;
+        }
+        let score = strsim::jaro_winkler(word, c);
+        if score >= 0.8 && best.is_none_or(|(s, _)| score > s) {
+            best = Some((score, c));
+        }
+    }
+    best.map(|(_, c)| c)
 }
 
 /// Renders diagnostics as plain text (no colour), one after another.

@@ -11,9 +11,18 @@
 //! 5. [`scaling`] runs the dynamic time-scaling DP: energy functions E*(t_f) and trajectories;
 //! 6. [`milp`] is our MILP IR and LP writer; [`schedule`] compiles a cell into it, solves it
 //!    with HiGHS and checks the result;
-//! 7. [`report`] renders tables, JSON and SVG plots; [`cli`] is the command line.
+//! 7. [`report`] renders tables, JSON and SVG plots; `cli` is the command line.
+//!
+//! The library's API is these stages: [`syntax::parse`], [`lower::load_file`] (the resolved
+//! [`model::Cell`], or `lower::Error`s as data), the energy functions of [`scaling`],
+//! [`schedule::compile`] to the [`milp`] IR, [`schedule::solve`] with its
+//! [`schedule::ScheduleOptions`], [`schedule::check`], and the [`report`] writers (JSON
+//! documents as serde types). Helpers of one stage are `pub(crate)`. `cli` belongs to the
+//! binary: it is public only so that `src/main.rs` and the end-to-end tests reach it, and
+//! hidden from the documentation.
 #![deny(missing_docs)]
 
+#[doc(hidden)]
 pub mod cli;
 pub mod diagnostic;
 pub mod dynamics;

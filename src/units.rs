@@ -216,7 +216,7 @@ fn suggest(name: &str) -> Option<&'static str> {
     if let Some((_, s)) = aliases.iter().find(|(a, _)| *a == name) {
         return Some(s);
     }
-    crate::syntax::parse::closest(name, UNITS.iter().map(|u| u.0))
+    crate::diagnostic::closest(name, UNITS.iter().map(|u| u.0))
 }
 
 /// What a literal is expected to measure; each accepts one or more dimensions.

@@ -67,7 +67,7 @@ fn valid_fixtures() {
                         "{}: unexpected warnings",
                         rel.display()
                     );
-                    insta::assert_snapshot!(cellc::cli::check::summary(&cell));
+                    insta::assert_snapshot!(cellc::report::summary::cell_summary(&cell));
                 }
                 Err(f) => panic!("{} should be valid:\n{}", rel.display(), f.render()),
             }
@@ -137,7 +137,7 @@ fn warning_fixtures() {
             let rendered = diagnostic::render(&cell.sources, &diags);
             insta::assert_snapshot!(format!(
                 "----- SOURCE\n{source}\n----- WARNING\n{rendered}\n----- SUMMARY\n{}",
-                cellc::cli::check::summary(&cell)
+                cellc::report::summary::cell_summary(&cell)
             ));
         });
     });
@@ -226,8 +226,8 @@ fn formatting_is_idempotent_on_examples_and_fixtures() {
             load_str(&p.to_string_lossy(), &once),
         ) {
             assert_eq!(
-                cellc::cli::check::summary(&a),
-                cellc::cli::check::summary(&b)
+                cellc::report::summary::cell_summary(&a),
+                cellc::report::summary::cell_summary(&b)
             );
         }
         formatted += 1;

@@ -6,8 +6,8 @@ use std::fmt;
 use std::path::PathBuf;
 
 use crate::diagnostic::Diagnostic;
+use crate::diagnostic::closest;
 use crate::span::Span;
-use crate::syntax::parse::closest;
 use crate::units::{Dim, Quantity, UnitError};
 
 use super::values::{fmt_num, name_of};

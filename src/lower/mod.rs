@@ -6,14 +6,14 @@
 //! point into. Files named by the cell (URDF, CSV) are only checked for readability here.
 //!
 //! Submodules: [`error`] (what lowering reports, as data, and the one place that turns it into
-//! diagnostics), [`values`] (literals and units), `robot` (robots), `task` (tasks and
+//! diagnostics), `values` (literals and units), `robot` (robots), `task` (tasks and
 //! operations), `order` (precedences and cycle detection).
 
 pub mod error;
 mod order;
 mod robot;
 mod task;
-pub mod values;
+pub(crate) mod values;
 
 pub use error::{Error, Warning};
 

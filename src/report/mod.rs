@@ -31,3 +31,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 
 pub mod gantt;
 pub mod json;
+pub mod summary;
+pub mod sweep;
+pub mod table;

@@ -16,7 +16,7 @@ pub mod check;
 pub mod compile;
 pub mod generate;
 pub mod graph;
-pub mod heuristic;
+pub(crate) mod heuristic;
 pub mod input;
 pub mod lns;
 pub mod pwl;

@@ -9,7 +9,7 @@ use pest::error::{ErrorVariant, InputLocation};
 use pest::iterators::Pair;
 
 use super::ast::*;
-use crate::diagnostic::Diagnostic;
+use crate::diagnostic::{Diagnostic, closest};
 use crate::span::{FileId, Span};
 
 mod generated {
@@ -412,21 +412,6 @@ fn join_or(items: &[String]) -> String {
         [a] => a.clone(),
         [init @ .., last] => format!("{} or {}", init.join(", "), last),
     }
-}
-
-/// The candidate closest to `word`, if it is close enough to be a likely misspelling.
-pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let mut best: Option<(f64, &str)> = None;
-    for c in candidates {
-        if c == word {
-            continue;
-        }
-        let score = strsim::jaro_winkler(word, c);
-        if score >= 0.8 && best.is_none_or(|(s, _)| score > s) {
-            best = Some((score, c));
-        }
-    }
-    best.map(|(_, c)| c)
 }
 
 /// The end of a pair without the whitespace and comments pest skips after a trailing optional
