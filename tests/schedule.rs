@@ -1077,3 +1077,43 @@ fn a_node_limit_is_reported_as_a_node_limit_not_a_time_limit() {
     );
     assert_eq!(sol.status.has_solution(), !sol.values.is_empty());
 }
+
+#[test]
+fn the_checker_reports_every_kind_of_violation() {
+    // R1: tasks t (a, b) and u (c); R2: task v (x). a and x share the press; x after b + 1 s.
+    let mut b = B::new("violations");
+    let (r1, r2) = (b.robot("R1"), b.robot("R2"));
+    let z = b.zone("press");
+    b.task(
+        r1,
+        "t",
+        vec![
+            ("a", poly(8.0, 0.0, 1.0, 2.0), vec![z]),
+            ("b", hold(1.0, 0.0), vec![]),
+        ],
+    );
+    b.task(r1, "u", vec![("c", hold(1.0, 0.0), vec![])]);
+    b.task(r2, "v", vec![("x", hold(1.0, 0.0), vec![z])]);
+    b.after(Node::Op(OpId(3)), Node::Op(OpId(1)), 1.0);
+    let cell = b.cell;
+    let inp = inputs(&cell);
+    // a lasts 3 s (over its 2 s) from -1 s; b starts inside a; c overlaps a and b (so the tasks
+    // interleave); x overlaps a in the press and starts before b ends; the cycle of 4 s exceeds
+    // the bound of 3 s.
+    let start = [-1.0, 1.0, 1.5, 0.5];
+    let dur = [3.0, 1.0, 1.0, 1.0];
+    let r = schedule::check(&cell, &inp, 3.0, &start, &dur, 4.0, 1e-9);
+    let expect = [
+        "duration of R1.a is 3.000000 s, outside [1.000000, 2.000000] s",
+        "R1.a starts before the cycle (-1.000000 s)",
+        "cycle time 4.000000 s exceeds the bound 3.000000 s",
+        "task R1.t: R1.b starts 1.000000 s before R1.a ends",
+        "precedence #1: R2.x starts -1.500000 s after R1.b ends, lag 1.000000 s required",
+        "robot R1: R1.a and R1.b overlap by 1.000000 s",
+        "robot R1: R1.a and R1.c overlap by 0.500000 s",
+        "robot R1: R1.b and R1.c overlap by 0.500000 s",
+        "zone press: R1.a..R1.a and R2.x..R2.x overlap by 1.000000 s",
+        "tasks R1.t and R1.u interleave by 0.500000 s",
+    ];
+    assert_eq!(r.violations, expect, "{:#?}", r.violations);
+}

@@ -91,12 +91,66 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// The plotted ranges (y as plotted: `log10 y` on a log axis) and the plot area's size.
+struct Axes {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    /// Plot area width and height, px.
+    pw: f64,
+    ph: f64,
+}
+
+impl Axes {
+    fn px(&self, x: f64) -> f64 {
+        LEFT + (x - self.x0) / (self.x1 - self.x0) * self.pw
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        TOP + self.ph - (y - self.y0) / (self.y1 - self.y0) * self.ph
+    }
+}
+
 impl LineChart {
     /// Renders the chart as an SVG document.
     pub fn to_svg(&self) -> String {
-        let ty = |y: f64| if self.log_y { y.log10() } else { y };
-        let usable =
-            |&(x, y): &(f64, f64)| x.is_finite() && y.is_finite() && (!self.log_y || y > 0.0);
+        let a = self.axes();
+        let mut o = String::new();
+        let _ = writeln!(
+            o,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(o, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
+        let _ = writeln!(
+            o,
+            r#"<text x="{:.1}" y="24" text-anchor="middle" font-size="15">{}</text>"#,
+            W / 2.0,
+            escape(&self.title)
+        );
+        self.x_grid(&mut o, &a);
+        self.y_grid(&mut o, &a);
+        self.frame_and_labels(&mut o, &a);
+        for (n, s) in self.series.iter().enumerate() {
+            self.series_path(&mut o, &a, n, s);
+        }
+        o.push_str("</svg>\n");
+        o
+    }
+
+    /// `y` as plotted.
+    fn ty(&self, y: f64) -> f64 {
+        if self.log_y { y.log10() } else { y }
+    }
+
+    /// A point that can be drawn (finite; positive on a log axis).
+    fn usable(&self, &(x, y): &(f64, f64)) -> bool {
+        x.is_finite() && y.is_finite() && (!self.log_y || y > 0.0)
+    }
+
+    /// The ranges of every usable point, widened where empty and padded on a linear y axis
+    /// (down to 0 when the data are positive).
+    fn axes(&self) -> Axes {
         let (mut x0, mut x1, mut y0, mut y1) = (
             f64::INFINITY,
             f64::NEG_INFINITY,
@@ -104,11 +158,11 @@ impl LineChart {
             f64::NEG_INFINITY,
         );
         for s in &self.series {
-            for p in s.points.iter().filter(|p| usable(p)) {
+            for p in s.points.iter().filter(|p| self.usable(p)) {
                 x0 = x0.min(p.0);
                 x1 = x1.max(p.0);
-                y0 = y0.min(ty(p.1));
-                y1 = y1.max(ty(p.1));
+                y0 = y0.min(self.ty(p.1));
+                y1 = y1.max(self.ty(p.1));
             }
         }
         if !x0.is_finite() {
@@ -130,81 +184,74 @@ impl LineChart {
                 y0 = 0.0;
             }
         }
-        let pw = W - LEFT - RIGHT;
-        let ph = H - TOP - BOTTOM;
-        let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-        let py = |y: f64| TOP + ph - (y - y0) / (y1 - y0) * ph;
+        let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+        Axes {
+            x0,
+            x1,
+            y0,
+            y1,
+            pw,
+            ph,
+        }
+    }
 
-        let mut o = String::new();
-        let _ = writeln!(
-            o,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
-        );
-        let _ = writeln!(o, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
-        let _ = writeln!(
-            o,
-            r#"<text x="{:.1}" y="24" text-anchor="middle" font-size="15">{}</text>"#,
-            W / 2.0,
-            escape(&self.title)
-        );
-        // Grid and ticks.
-        let xs = tick_step(x1 - x0, 8.0);
-        let mut x = (x0 / xs).ceil() * xs;
-        while x <= x1 + 1e-9 * xs {
-            let sx = px(x);
+    /// Vertical grid lines and x ticks.
+    fn x_grid(&self, o: &mut String, a: &Axes) {
+        let xs = tick_step(a.x1 - a.x0, 8.0);
+        let mut x = (a.x0 / xs).ceil() * xs;
+        while x <= a.x1 + 1e-9 * xs {
+            let sx = a.px(x);
             let _ = writeln!(
                 o,
                 r##"<line x1="{sx:.1}" y1="{TOP:.1}" x2="{sx:.1}" y2="{:.1}" stroke="#e0e0e0"/>"##,
-                TOP + ph
+                TOP + a.ph
             );
             let _ = writeln!(
                 o,
                 r#"<text x="{sx:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
-                TOP + ph + 16.0,
+                TOP + a.ph + 16.0,
                 fmt_tick(x, xs)
             );
             x += xs;
         }
+    }
+
+    /// Horizontal grid lines and y ticks: decades on a log axis, nice steps otherwise.
+    fn y_grid(&self, o: &mut String, a: &Axes) {
+        let line = |o: &mut String, sy: f64, label: String| {
+            let _ = writeln!(
+                o,
+                r##"<line x1="{LEFT:.1}" y1="{sy:.1}" x2="{:.1}" y2="{sy:.1}" stroke="#e0e0e0"/>"##,
+                LEFT + a.pw
+            );
+            let _ = writeln!(
+                o,
+                r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{label}</text>"#,
+                LEFT - 6.0,
+                sy + 4.0,
+            );
+        };
         if self.log_y {
-            let mut e = y0.floor();
-            while e <= y1 + 1e-9 {
-                if e >= y0 - 1e-9 {
-                    let sy = py(e);
-                    let _ = writeln!(
-                        o,
-                        r##"<line x1="{LEFT:.1}" y1="{sy:.1}" x2="{:.1}" y2="{sy:.1}" stroke="#e0e0e0"/>"##,
-                        LEFT + pw
-                    );
-                    let _ = writeln!(
-                        o,
-                        r#"<text x="{:.1}" y="{:.1}" text-anchor="end">1e{}</text>"#,
-                        LEFT - 6.0,
-                        sy + 4.0,
-                        e as i64
-                    );
+            let mut e = a.y0.floor();
+            while e <= a.y1 + 1e-9 {
+                if e >= a.y0 - 1e-9 {
+                    line(o, a.py(e), format!("1e{}", e as i64));
                 }
                 e += 1.0;
             }
         } else {
-            let ys = tick_step(y1 - y0, 6.0);
-            let mut y = (y0 / ys).ceil() * ys;
-            while y <= y1 + 1e-9 * ys {
-                let sy = py(y);
-                let _ = writeln!(
-                    o,
-                    r##"<line x1="{LEFT:.1}" y1="{sy:.1}" x2="{:.1}" y2="{sy:.1}" stroke="#e0e0e0"/>"##,
-                    LEFT + pw
-                );
-                let _ = writeln!(
-                    o,
-                    r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
-                    LEFT - 6.0,
-                    sy + 4.0,
-                    fmt_tick(y, ys)
-                );
+            let ys = tick_step(a.y1 - a.y0, 6.0);
+            let mut y = (a.y0 / ys).ceil() * ys;
+            while y <= a.y1 + 1e-9 * ys {
+                line(o, a.py(y), fmt_tick(y, ys));
                 y += ys;
             }
         }
+    }
+
+    /// The plot area's frame and the axis labels.
+    fn frame_and_labels(&self, o: &mut String, a: &Axes) {
+        let (pw, ph) = (a.pw, a.ph);
         let _ = writeln!(
             o,
             r##"<rect x="{LEFT:.1}" y="{TOP:.1}" width="{pw:.1}" height="{ph:.1}" fill="none" stroke="#000"/>"##
@@ -223,54 +270,53 @@ impl LineChart {
             TOP + ph / 2.0,
             escape(&self.y_label)
         );
-        // Series.
-        for (n, s) in self.series.iter().enumerate() {
-            let color = COLORS[n % COLORS.len()];
-            let dash = match s.dash {
-                Dash::Solid => "",
-                Dash::Dashed => r#" stroke-dasharray="8 4""#,
-                Dash::Dotted => r#" stroke-dasharray="2 3""#,
-            };
-            let mut d = String::new();
-            let mut pen_down = false;
-            for p in &s.points {
-                if !usable(p) {
-                    pen_down = false;
-                    continue;
-                }
-                let _ = write!(
-                    d,
-                    "{}{:.2},{:.2} ",
-                    if pen_down { "L" } else { "M" },
-                    px(p.0),
-                    py(ty(p.1))
-                );
-                pen_down = true;
+    }
+
+    /// Series `n`: its path (broken where a point cannot be drawn) and its legend entry.
+    fn series_path(&self, o: &mut String, a: &Axes, n: usize, s: &Series) {
+        let color = COLORS[n % COLORS.len()];
+        let dash = match s.dash {
+            Dash::Solid => "",
+            Dash::Dashed => r#" stroke-dasharray="8 4""#,
+            Dash::Dotted => r#" stroke-dasharray="2 3""#,
+        };
+        let mut d = String::new();
+        let mut pen_down = false;
+        for p in &s.points {
+            if !self.usable(p) {
+                pen_down = false;
+                continue;
             }
-            if !d.is_empty() {
-                let _ = writeln!(
-                    o,
-                    r#"<path d="{}" fill="none" stroke="{color}" stroke-width="1.8"{dash}/>"#,
-                    d.trim_end()
-                );
-            }
-            let ly = TOP + 16.0 + 18.0 * n as f64;
-            let lx = LEFT + pw - 170.0;
-            let _ = writeln!(
-                o,
-                r#"<line x1="{lx:.1}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
-                lx + 28.0
+            let _ = write!(
+                d,
+                "{}{:.2},{:.2} ",
+                if pen_down { "L" } else { "M" },
+                a.px(p.0),
+                a.py(self.ty(p.1))
             );
+            pen_down = true;
+        }
+        if !d.is_empty() {
             let _ = writeln!(
                 o,
-                r#"<text x="{:.1}" y="{:.1}">{}</text>"#,
-                lx + 34.0,
-                ly + 4.0,
-                escape(&s.name)
+                r#"<path d="{}" fill="none" stroke="{color}" stroke-width="1.8"{dash}/>"#,
+                d.trim_end()
             );
         }
-        o.push_str("</svg>\n");
-        o
+        let ly = TOP + 16.0 + 18.0 * n as f64;
+        let lx = LEFT + a.pw - 170.0;
+        let _ = writeln!(
+            o,
+            r#"<line x1="{lx:.1}" y1="{ly:.1}" x2="{:.1}" y2="{ly:.1}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
+            lx + 28.0
+        );
+        let _ = writeln!(
+            o,
+            r#"<text x="{:.1}" y="{:.1}">{}</text>"#,
+            lx + 34.0,
+            ly + 4.0,
+            escape(&s.name)
+        );
     }
 }
 

@@ -57,152 +57,180 @@ pub fn check(
     cycle: f64,
     tol: f64,
 ) -> CheckReport {
-    let mut v = Vec::new();
     let n = cell.operations.len();
     if start.len() != n || dur.len() != n || inputs.ops.len() != n {
-        v.push("schedule not sized like the cell".to_string());
         return CheckReport {
-            violations: v,
+            violations: vec!["schedule not sized like the cell".to_string()],
             energy: EnergyBreakdown::default(),
         };
     }
-    let qn = |i: usize| cell.operations[i].qualified_name();
-    let end = |i: usize| start[i] + dur[i];
-    for i in 0..n {
-        let inp = &inputs.ops[i];
-        if dur[i] < inp.min - tol || dur[i] > inp.max + tol {
-            v.push(format!(
-                "duration of {} is {:.6} s, outside [{:.6}, {:.6}] s",
-                qn(i),
-                dur[i],
-                inp.min,
-                inp.max
-            ));
-        }
-        if start[i] < -tol {
-            v.push(format!(
-                "{} starts before the cycle ({:.6} s)",
-                qn(i),
-                start[i]
-            ));
-        }
-        if end(i) > cycle + tol {
-            v.push(format!(
-                "{} ends at {:.6} s, after the cycle end {:.6} s",
-                qn(i),
-                end(i),
-                cycle
-            ));
-        }
-    }
-    if cycle > bound + tol {
-        v.push(format!(
-            "cycle time {cycle:.6} s exceeds the bound {bound:.6} s"
-        ));
-    }
-    for task in &cell.tasks {
-        for w in task.ops.windows(2) {
-            let (a, b) = (w[0].0, w[1].0);
-            if start[b] < end(a) - tol {
-                v.push(format!(
-                    "task {}: {} starts {:.6} s before {} ends",
-                    task.qualified_name(),
-                    qn(b),
-                    end(a) - start[b],
-                    qn(a)
-                ));
-            }
-        }
-    }
-    for (k, p) in cell.precedences.iter().enumerate() {
-        if let (Some(a), Some(b)) = (node_end(cell, p.before), node_start(cell, p.after)) {
-            let gap = start[b.0] - end(a.0);
-            if gap < p.lag - tol {
-                v.push(format!(
-                    "precedence #{}: {} starts {:.6} s after {} ends, lag {:.6} s required",
-                    k + 1,
-                    qn(b.0),
-                    gap,
-                    qn(a.0),
-                    p.lag
-                ));
-            }
-        }
-    }
-    let overlap = |a: usize, b: usize| (end(a).min(end(b)) - start[a].max(start[b])).max(0.0);
-    for i in 0..n {
-        for j in (i + 1)..n {
-            let (oi, oj) = (&cell.operations[i], &cell.operations[j]);
-            let ov = overlap(i, j);
-            if ov <= tol {
-                continue;
-            }
-            if oi.robot == oj.robot {
-                v.push(format!(
-                    "robot {}: {} and {} overlap by {ov:.6} s",
-                    oi.robot_name,
-                    qn(i),
-                    qn(j)
-                ));
-            }
-        }
-    }
-    // Zones: a robot occupies a zone from the start of a run of consecutive operations in it to
-    // the run's end (it waits inside); runs of different robots must not overlap.
-    let blocks = zone_blocks(cell);
-    for (x, bx) in blocks.iter().enumerate() {
-        for by in blocks.iter().skip(x + 1) {
-            if bx.zone != by.zone || bx.robot == by.robot {
-                continue;
-            }
-            let (s1, e1) = (start[bx.first.0], end(bx.last.0));
-            let (s2, e2) = (start[by.first.0], end(by.last.0));
-            let ov = (e1.min(e2) - s1.max(s2)).max(0.0);
-            if ov > tol {
-                let zn = cell.zones.get(bx.zone.0).map_or("?", |z| z.name.as_str());
-                v.push(format!(
-                    "zone {zn}: {}..{} and {}..{} overlap by {ov:.6} s",
-                    qn(bx.first.0),
-                    qn(bx.last.0),
-                    qn(by.first.0),
-                    qn(by.last.0)
-                ));
-            }
-        }
-    }
-    // A robot's tasks must not interleave.
-    for (a, ta) in cell.tasks.iter().enumerate() {
-        for tb in cell.tasks.iter().skip(a + 1) {
-            if ta.robot != tb.robot {
-                continue;
-            }
-            let span = |t: &crate::model::Task| {
-                let s = t
-                    .ops
-                    .iter()
-                    .map(|o| start[o.0])
-                    .fold(f64::INFINITY, f64::min);
-                let e = t
-                    .ops
-                    .iter()
-                    .map(|o| end(o.0))
-                    .fold(f64::NEG_INFINITY, f64::max);
-                (s, e)
-            };
-            let ((s1, e1), (s2, e2)) = (span(ta), span(tb));
-            let ov = (e1.min(e2) - s1.max(s2)).max(0.0);
-            if ov > tol {
-                v.push(format!(
-                    "tasks {} and {} interleave by {ov:.6} s",
-                    ta.qualified_name(),
-                    tb.qualified_name()
-                ));
-            }
-        }
-    }
+    let t = Timing {
+        cell,
+        start,
+        dur,
+        tol,
+        v: Vec::new(),
+    };
+    let v = t.durations(inputs, cycle, bound).order().overlaps().v;
     CheckReport {
         violations: v,
         energy: energy(cell, inputs, start, dur, cycle),
+    }
+}
+
+/// A schedule under check, and the violations found so far (sizes checked).
+struct Timing<'a> {
+    cell: &'a Cell,
+    start: &'a [f64],
+    dur: &'a [f64],
+    tol: f64,
+    v: Vec<String>,
+}
+
+impl Timing<'_> {
+    fn qn(&self, i: usize) -> String {
+        self.cell.operations[i].qualified_name()
+    }
+
+    fn end(&self, i: usize) -> f64 {
+        self.start[i] + self.dur[i]
+    }
+
+    /// Durations within their bounds, every operation inside the cycle, the cycle within the
+    /// bound.
+    fn durations(mut self, inputs: &Inputs, cycle: f64, bound: f64) -> Self {
+        let (start, dur, tol) = (self.start, self.dur, self.tol);
+        for (i, inp) in inputs.ops.iter().enumerate() {
+            if dur[i] < inp.min - tol || dur[i] > inp.max + tol {
+                let q = self.qn(i);
+                self.v.push(format!(
+                    "duration of {q} is {:.6} s, outside [{:.6}, {:.6}] s",
+                    dur[i], inp.min, inp.max
+                ));
+            }
+            if start[i] < -tol {
+                let q = self.qn(i);
+                (self.v).push(format!("{q} starts before the cycle ({:.6} s)", start[i]));
+            }
+            if self.end(i) > cycle + tol {
+                let (q, e) = (self.qn(i), self.end(i));
+                (self.v).push(format!(
+                    "{q} ends at {e:.6} s, after the cycle end {cycle:.6} s"
+                ));
+            }
+        }
+        if cycle > bound + tol {
+            self.v.push(format!(
+                "cycle time {cycle:.6} s exceeds the bound {bound:.6} s"
+            ));
+        }
+        self
+    }
+
+    /// Task order and every precedence with its lag.
+    fn order(mut self) -> Self {
+        let (cell, start, tol) = (self.cell, self.start, self.tol);
+        for task in &cell.tasks {
+            for w in task.ops.windows(2) {
+                let (a, b) = (w[0].0, w[1].0);
+                if start[b] < self.end(a) - tol {
+                    let msg = format!(
+                        "task {}: {} starts {:.6} s before {} ends",
+                        task.qualified_name(),
+                        self.qn(b),
+                        self.end(a) - start[b],
+                        self.qn(a)
+                    );
+                    self.v.push(msg);
+                }
+            }
+        }
+        for (k, p) in cell.precedences.iter().enumerate() {
+            if let (Some(a), Some(b)) = (node_end(cell, p.before), node_start(cell, p.after)) {
+                let gap = start[b.0] - self.end(a.0);
+                if gap < p.lag - tol {
+                    let msg = format!(
+                        "precedence #{}: {} starts {:.6} s after {} ends, lag {:.6} s required",
+                        k + 1,
+                        self.qn(b.0),
+                        gap,
+                        self.qn(a.0),
+                        p.lag
+                    );
+                    self.v.push(msg);
+                }
+            }
+        }
+        self
+    }
+
+    /// Operations of one robot, zone bookings of different robots and a robot's tasks never
+    /// overlap. A robot occupies a zone from the start of a run of consecutive operations in
+    /// it to the run's end (it waits inside).
+    fn overlaps(mut self) -> Self {
+        let (cell, start, tol) = (self.cell, self.start, self.tol);
+        let n = cell.operations.len();
+        let overlap =
+            |(s1, e1): (f64, f64), (s2, e2): (f64, f64)| (e1.min(e2) - s1.max(s2)).max(0.0);
+        for i in 0..n {
+            for j in (i + 1)..n {
+                let (oi, oj) = (&cell.operations[i], &cell.operations[j]);
+                let ov = overlap((start[i], self.end(i)), (start[j], self.end(j)));
+                if ov > tol && oi.robot == oj.robot {
+                    let (a, b) = (self.qn(i), self.qn(j));
+                    let r = &oi.robot_name;
+                    self.v
+                        .push(format!("robot {r}: {a} and {b} overlap by {ov:.6} s"));
+                }
+            }
+        }
+        let blocks = zone_blocks(cell);
+        for (x, bx) in blocks.iter().enumerate() {
+            for by in blocks.iter().skip(x + 1) {
+                if bx.zone != by.zone || bx.robot == by.robot {
+                    continue;
+                }
+                let ov = overlap(
+                    (start[bx.first.0], self.end(bx.last.0)),
+                    (start[by.first.0], self.end(by.last.0)),
+                );
+                if ov > tol {
+                    let zn = cell.zones.get(bx.zone.0).map_or("?", |z| z.name.as_str());
+                    let msg = format!(
+                        "zone {zn}: {}..{} and {}..{} overlap by {ov:.6} s",
+                        self.qn(bx.first.0),
+                        self.qn(bx.last.0),
+                        self.qn(by.first.0),
+                        self.qn(by.last.0)
+                    );
+                    self.v.push(msg);
+                }
+            }
+        }
+        let span = |t: &crate::model::Task| {
+            let s = t
+                .ops
+                .iter()
+                .map(|o| start[o.0])
+                .fold(f64::INFINITY, f64::min);
+            let e = (t.ops.iter().map(|o| self.end(o.0))).fold(f64::NEG_INFINITY, f64::max);
+            (s, e)
+        };
+        let mut interleaved = Vec::new();
+        for (a, ta) in cell.tasks.iter().enumerate() {
+            for tb in cell.tasks.iter().skip(a + 1) {
+                let ov = overlap(span(ta), span(tb));
+                if ta.robot == tb.robot && ov > tol {
+                    interleaved.push(format!(
+                        "tasks {} and {} interleave by {ov:.6} s",
+                        ta.qualified_name(),
+                        tb.qualified_name()
+                    ));
+                }
+            }
+        }
+        self.v.extend(interleaved);
+        self
     }
 }
 

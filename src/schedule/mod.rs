@@ -236,7 +236,7 @@ impl ScheduleError {
                 minimum,
                 binding,
             } => {
-                let mut d = Diagnostic::error(
+                let d = Diagnostic::error(
                     format!(
                         "cycle bound {} is below the cell's minimum cycle time {}",
                         s3(*bound),
@@ -245,59 +245,7 @@ impl ScheduleError {
                     cycle_span,
                 )
                 .with_hint(format!("use `cycle <= {:.3} s` or more", minimum));
-                match binding {
-                    Some(Binding::Chain {
-                        ops,
-                        precedences,
-                        length,
-                    }) => {
-                        let names: Vec<String> = ops.iter().map(qn).collect();
-                        d = d.with_note(format!(
-                            "binding: the precedence chain {} takes {}",
-                            names.join(" -> "),
-                            s3(*length)
-                        ));
-                        for &k in precedences {
-                            if let Some(p) = cell.precedences.get(k) {
-                                d = d.with_secondary(p.span, "precedence on the binding chain");
-                            }
-                        }
-                    }
-                    Some(Binding::Robot { robot, load }) => {
-                        let r = cell.robots.get(robot.0);
-                        d = d.with_note(format!(
-                            "binding: robot `{}` alone is busy for {}",
-                            r.map_or("?", |r| r.name.as_str()),
-                            s3(*load)
-                        ));
-                        if let Some(r) = r {
-                            d = d.with_secondary(r.span, "this robot");
-                        }
-                    }
-                    Some(Binding::Zone { zone, minimum }) => {
-                        let z = cell.zones.get(zone.0);
-                        d = d.with_note(format!(
-                            "binding: zone `{}` alone needs a cycle of {}",
-                            z.map_or("?", |z| z.name.as_str()),
-                            s3(*minimum)
-                        ));
-                        if let Some(z) = z {
-                            d = d.with_secondary(z.span, "the binding zone");
-                        }
-                    }
-                    Some(Binding::Zones(zs)) => {
-                        let names: Vec<&str> = zs
-                            .iter()
-                            .filter_map(|z| cell.zones.get(z.0).map(|z| z.name.as_str()))
-                            .collect();
-                        d = d.with_note(format!(
-                            "binding: zones {} together (no single zone does)",
-                            names.join(", ")
-                        ));
-                    }
-                    None => {}
-                }
-                d
+                binding_notes(d, cell, binding.as_ref())
             }
             ScheduleError::Unschedulable { status } => Diagnostic::error(
                 format!("the cell cannot be scheduled (solver: {status})"),
@@ -327,4 +275,66 @@ impl ScheduleError {
                 .with_note("set by the cell's `solver` settings or CELLC_HIGHS_OPTS"),
         }
     }
+}
+
+/// The note (and secondary labels) that say what binds below the minimum cycle time.
+fn binding_notes(mut d: Diagnostic, cell: &Cell, binding: Option<&Binding>) -> Diagnostic {
+    let qn = |o: &OpId| {
+        cell.operations
+            .get(o.0)
+            .map_or("?".to_string(), |o| o.qualified_name())
+    };
+    match binding {
+        Some(Binding::Chain {
+            ops,
+            precedences,
+            length,
+        }) => {
+            let names: Vec<String> = ops.iter().map(qn).collect();
+            d = d.with_note(format!(
+                "binding: the precedence chain {} takes {}",
+                names.join(" -> "),
+                s3(*length)
+            ));
+            for &k in precedences {
+                if let Some(p) = cell.precedences.get(k) {
+                    d = d.with_secondary(p.span, "precedence on the binding chain");
+                }
+            }
+        }
+        Some(Binding::Robot { robot, load }) => {
+            let r = cell.robots.get(robot.0);
+            d = d.with_note(format!(
+                "binding: robot `{}` alone is busy for {}",
+                r.map_or("?", |r| r.name.as_str()),
+                s3(*load)
+            ));
+            if let Some(r) = r {
+                d = d.with_secondary(r.span, "this robot");
+            }
+        }
+        Some(Binding::Zone { zone, minimum }) => {
+            let z = cell.zones.get(zone.0);
+            d = d.with_note(format!(
+                "binding: zone `{}` alone needs a cycle of {}",
+                z.map_or("?", |z| z.name.as_str()),
+                s3(*minimum)
+            ));
+            if let Some(z) = z {
+                d = d.with_secondary(z.span, "the binding zone");
+            }
+        }
+        Some(Binding::Zones(zs)) => {
+            let names: Vec<&str> = zs
+                .iter()
+                .filter_map(|z| cell.zones.get(z.0).map(|z| z.name.as_str()))
+                .collect();
+            d = d.with_note(format!(
+                "binding: zones {} together (no single zone does)",
+                names.join(", ")
+            ));
+        }
+        None => {}
+    }
+    d
 }
