@@ -117,9 +117,10 @@ pub const UNITS: &[(&str, f64, Dim)] = &[
 ];
 
 /// Why a unit expression is not valid.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum UnitError {
     /// A symbol that is not in [`UNITS`]; `at` is its byte offset in the expression.
+    #[error("unknown unit `{name}`")]
     Unknown {
         /// The symbol.
         name: String,
@@ -129,24 +130,14 @@ pub enum UnitError {
         suggestion: Option<&'static str>,
     },
     /// `%` combined with other units.
+    #[error("`%` cannot be combined with other units")]
     PercentInProduct,
     /// An exponent that is not a small integer.
+    #[error("a unit exponent must be an integer from -9 to 9")]
     BadExponent {
         /// Byte offset in the expression.
         at: usize,
     },
-}
-
-impl fmt::Display for UnitError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            UnitError::Unknown { name, .. } => write!(f, "unknown unit `{name}`"),
-            UnitError::PercentInProduct => write!(f, "`%` cannot be combined with other units"),
-            UnitError::BadExponent { .. } => {
-                write!(f, "a unit exponent must be an integer from -9 to 9")
-            }
-        }
-    }
 }
 
 /// Parses a unit expression: symbols joined by `*` and `/`, each with an optional integer
@@ -225,7 +216,7 @@ fn suggest(name: &str) -> Option<&'static str> {
     if let Some((_, s)) = aliases.iter().find(|(a, _)| *a == name) {
         return Some(s);
     }
-    crate::syntax::parse::closest(name, UNITS.iter().map(|u| u.0))
+    crate::diagnostic::closest(name, UNITS.iter().map(|u| u.0))
 }
 
 /// What a literal is expected to measure; each accepts one or more dimensions.

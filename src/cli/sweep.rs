@@ -3,16 +3,15 @@
 //!
 //! The minimum cycle time is computed once (every duration at T0, the same for all scalings);
 //! then, for each bound `ratio × minimum`, the least-energy schedule under each scaling, checked.
-//! Prints a table; `--out DIR` writes `sweep.csv`, `sweep.json` and `sweep.svg` (the plot).
+//! Prints a table; `--out DIR` writes `sweep.csv`, `sweep.json` and `sweep.svg` (the plot),
+//! all drawn by [`crate::report::sweep`].
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use super::solve::{SolverArgs, inputs, motion_curves, sched_err};
 use super::{CliError, CmdResult};
-use crate::model::Scaling;
-use crate::report::json::scaling_name;
-use crate::report::plot::{Dash, LineChart, Series};
+use crate::report::json::{self, SweepStatus};
+use crate::report::sweep::{self, Point, SCALINGS};
 use crate::report::write_atomic;
 use crate::schedule;
 
@@ -51,22 +50,6 @@ fn percent(t: &str) -> Result<f64, CliError> {
     }
 }
 
-/// One point of the sweep.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Point {
-    /// Bound as a fraction of the minimum.
-    pub ratio: f64,
-    /// Bound, s.
-    pub bound: f64,
-    /// True energy per scaling (none, linear, dynamic), J; `None` when it did not solve.
-    pub energy: [Option<f64>; 3],
-    /// Solver status per scaling.
-    pub status: [&'static str; 3],
-}
-
-/// The three scalings in the sweep's column order.
-pub const SCALINGS: [Scaling; 3] = [Scaling::None, Scaling::Linear, Scaling::Dynamic];
-
 /// Runs the sweep and returns the minimum cycle time and the points.
 pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliError> {
     let (from, to, step) = (
@@ -78,7 +61,7 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
         return Err(CliError::Usage("--to must not be below --from".into()));
     }
     let cell = super::load_cell(&args.file)?;
-    let opts = args.solver.options(&cell);
+    let opts = args.solver.options(&cell)?;
     let curves = motion_curves(&cell)?;
     let inps = SCALINGS
         .iter()
@@ -92,18 +75,20 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
         let ratio = from + step * k as f64;
         let bound = ratio * mc.seconds;
         let mut energy = [None; 3];
-        let mut status = ["error"; 3];
+        let mut status = [SweepStatus::Infeasible; 3];
         for (j, inp) in inps.iter().enumerate() {
             match schedule::solve_at(&cell, inp, bound, &mc, &opts) {
                 Ok(s) => {
                     energy[j] = Some(s.check.energy.total);
                     status[j] = if s.check.ok() {
-                        s.status.as_str()
+                        SweepStatus::Solved(s.status)
                     } else {
-                        "check_failed"
+                        SweepStatus::CheckFailed
                     };
                 }
-                Err(schedule::ScheduleError::BelowMinimum { .. }) => status[j] = "infeasible",
+                Err(schedule::ScheduleError::BelowMinimum { .. }) => {
+                    status[j] = SweepStatus::Infeasible
+                }
                 Err(e) => return Err(sched_err(&cell, &e)),
             }
             bar.inc(1);
@@ -119,105 +104,23 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
     Ok((cell, mc.seconds, points))
 }
 
-fn cell_text(x: Option<f64>) -> String {
-    x.map_or("-".into(), |v| format!("{v:.3}"))
-}
-
-/// The plot: energy against cycle time, one line per scaling (dashed: none, dotted: linear,
-/// solid: dynamic, as in the paper's Fig. 5), drawn by the shared [`LineChart`].
-pub fn plot_svg(title: &str, points: &[Point]) -> String {
-    let dashes = [Dash::Dashed, Dash::Dotted, Dash::Solid];
-    let series = SCALINGS
-        .iter()
-        .enumerate()
-        .map(|(j, &s)| Series {
-            name: format!("{} scaling", scaling_name(s)),
-            points: points
-                .iter()
-                .map(|p| (p.bound, p.energy[j].unwrap_or(f64::NAN)))
-                .collect(),
-            dash: dashes[j],
-        })
-        .collect();
-    LineChart {
-        title: title.to_string(),
-        x_label: "cycle time [s]".into(),
-        y_label: "energy per cycle [J]".into(),
-        series,
-        log_y: false,
-    }
-    .to_svg()
-}
-
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
     let (cell, min, points) = sweep(args)?;
-    let mut table = String::new();
-    let _ = writeln!(
-        table,
-        "cell \"{}\": minimum cycle time {min:.3} s",
-        cell.name
-    );
-    let _ = writeln!(
-        table,
-        "{:>7}  {:>10}  {:>12}  {:>12}  {:>12}  {:>9}  {:>9}",
-        "bound", "cycle s", "none J", "linear J", "dynamic J", "lin sav", "dyn sav"
-    );
-    for p in &points {
-        let sav = |e: Option<f64>| match (p.energy[0], e) {
-            (Some(n), Some(e)) if n != 0.0 => format!("{:.2} %", 100.0 * (n - e) / n),
-            _ => "-".into(),
-        };
-        let _ = writeln!(
-            table,
-            "{:>6.1}%  {:>10.3}  {:>12}  {:>12}  {:>12}  {:>9}  {:>9}",
-            100.0 * p.ratio,
-            p.bound,
-            cell_text(p.energy[0]),
-            cell_text(p.energy[1]),
-            cell_text(p.energy[2]),
-            sav(p.energy[1]),
-            sav(p.energy[2])
-        );
-    }
-    let doc = serde_json::json!({
-        "schema": "cellc-sweep/1",
-        "cell": cell.name,
-        "minimum_s": min,
-        "points": points.iter().map(|p| serde_json::json!({
-            "ratio": p.ratio,
-            "bound_s": p.bound,
-            "energy_J": SCALINGS.iter().zip(&p.energy).map(|(s, e)| (scaling_name(*s).to_string(), serde_json::json!(e))).collect::<serde_json::Map<_, _>>(),
-            "status": SCALINGS.iter().zip(&p.status).map(|(s, st)| (scaling_name(*s).to_string(), serde_json::json!(st))).collect::<serde_json::Map<_, _>>(),
-        })).collect::<Vec<_>>(),
-    });
-    let json_text = serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n";
+    let json_text = json::to_text(&sweep::document(&cell.name, min, &points));
     if args.json {
         print!("{json_text}");
     } else {
-        print!("{table}");
+        print!("{}", sweep::table(&cell.name, min, &points));
     }
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)
             .map_err(|e| CliError::message(format!("cannot create {}: {e}", dir.display())))?;
-        let mut csv = String::from("ratio,bound_s,none_J,linear_J,dynamic_J\n");
-        for p in &points {
-            let f = |e: Option<f64>| e.map_or(String::new(), |v| format!("{v}"));
-            let _ = writeln!(
-                csv,
-                "{},{},{},{},{}",
-                p.ratio,
-                p.bound,
-                f(p.energy[0]),
-                f(p.energy[1]),
-                f(p.energy[2])
-            );
-        }
         let title = format!("{}: energy per cycle against cycle time", cell.name);
         for (name, bytes) in [
-            ("sweep.csv", csv.into_bytes()),
+            ("sweep.csv", sweep::csv(&points).into_bytes()),
             ("sweep.json", json_text.into_bytes()),
-            ("sweep.svg", plot_svg(&title, &points).into_bytes()),
+            ("sweep.svg", sweep::plot_svg(&title, &points).into_bytes()),
         ] {
             let path = dir.join(name);
             write_atomic(&path, &bytes)

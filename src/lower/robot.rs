@@ -1,7 +1,9 @@
 //! Robots: model source, drives, friction, limits, payload, home pose, gravity, power modes.
 
-use super::{Lower, block, lit, no_duplicates, unknown_key, value};
-use crate::diagnostic::Diagnostic;
+use super::error::{
+    Counted, Duplicated, Error, Expected, FileKind, NameKind, Posed, Section, VectorOf,
+};
+use super::{Lower, block, lit, no_duplicates, strings, unknown_key, value};
 use crate::model::{
     self, DhConvention, DhLink, Drives, Friction, JointKind, Limits, Payload, PerJoint, PowerMode,
     RobotSource,
@@ -24,98 +26,96 @@ const ROBOT_ITEMS: &[&str] = &[
 /// Lowers a robot; on errors (reported) the robot is still returned so that its name resolves.
 pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
     let (source, dof) = match &r.source {
-        ast::RobotSource::Builtin(name) => match crate::dynamics::builtin_dof(&name.name) {
-            Some(n) => (
-                RobotSource::Builtin {
-                    name: name.name.clone(),
-                },
-                Some(n),
-            ),
-            None => {
-                let names = crate::dynamics::BUILTIN_NAMES;
-                let mut d = Diagnostic::error(
-                    format!("no built-in robot model named `{}`", name.name),
-                    name.span,
-                )
-                .with_label("unknown model");
-                d = match crate::syntax::parse::closest(&name.name, names.iter().copied()) {
-                    Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                    None => d.with_hint(format!(
-                        "built-in models: {}; or use `urdf \"file\" from \"base\" to \"tip\"` or `dh standard {{ … }}`",
-                        names.join(", ")
-                    )),
-                };
-                lw.sink.push(d);
-                (
-                    RobotSource::Builtin {
-                        name: name.name.clone(),
-                    },
-                    None,
-                )
-            }
-        },
+        ast::RobotSource::Builtin(name) => builtin_source(lw, name),
         ast::RobotSource::Urdf { file, base, tip } => {
-            let path = lw.check_readable(file, "URDF file");
-            (
-                RobotSource::Urdf {
-                    written: file.value.clone(),
-                    path,
-                    base: base.value.clone(),
-                    tip: tip.value.clone(),
-                },
-                None,
-            )
-        }
-        ast::RobotSource::Dh { convention } => {
-            let conv = match convention.name.as_str() {
-                "standard" => DhConvention::Standard,
-                "modified" => DhConvention::Modified,
-                other => {
-                    let mut d = Diagnostic::error(
-                        format!("unknown DH convention `{other}`"),
-                        convention.span,
-                    );
-                    d = match crate::syntax::parse::closest(other, ["standard", "modified"]) {
-                        Some(c) => d.with_hint(format!("did you mean `{c}`?")),
-                        None => d.with_hint("write `dh standard` or `dh modified`"),
-                    };
-                    lw.sink.push(d);
-                    DhConvention::Standard
-                }
+            let path = lw.check_readable(file, FileKind::Urdf);
+            let source = RobotSource::Urdf {
+                written: file.value.clone(),
+                path,
+                base: base.value.clone(),
+                tip: tip.value.clone(),
             };
-            let mut links = Vec::new();
-            for item in &r.items {
-                if let ast::RobotItem::Link(l) = item
-                    && let Some(link) = lower_link(lw, l)
-                {
-                    links.push(link);
-                }
-            }
-            let written = r
-                .items
-                .iter()
-                .filter(|i| matches!(i, ast::RobotItem::Link(_)))
-                .count();
-            if written == 0 {
-                lw.sink.push(
-                    Diagnostic::error("a DH robot needs at least one `link { … }`", r.span)
-                        .with_hint("add `link { a 0.4 m; alpha 0 deg; d 0 m; theta 0 deg; mass 5 kg; com [0.2, 0, 0] m; inertia [0.01, 0.1, 0.1, 0, 0, 0] kg*m^2 }`"),
-                );
-            }
-            (
-                RobotSource::Dh {
-                    convention: conv,
-                    links,
-                },
-                Some(written),
-            )
+            (source, None)
+        }
+        ast::RobotSource::Dh { convention } => dh_source(lw, r, convention),
+    };
+    let mut robot = model::Robot::new(r.name.name.clone(), source, dof, r.span);
+    let home_lit = robot_items(lw, r, &mut robot);
+    if let Some(n) = robot.dof {
+        check_joint_counts(lw, r, &robot, home_lit, n);
+    }
+    if let (Some(h), Some(v)) = (&robot.home, home_lit)
+        && robot.dof.is_none_or(|n| h.len() == n)
+    {
+        let limits = effective_limits(&robot);
+        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, Posed::HomePose);
+    }
+    robot
+}
+
+/// A built-in model by name, with its joint count (none for an unknown name, reported).
+fn builtin_source(lw: &mut Lower, name: &ast::Ident) -> (RobotSource, Option<usize>) {
+    let source = RobotSource::Builtin {
+        name: name.name.clone(),
+    };
+    if let Some(n) = crate::dynamics::builtin_dof(&name.name) {
+        return (source, Some(n));
+    }
+    lw.sink.error(Error::UnknownName {
+        kind: NameKind::Model,
+        name: name.name.clone(),
+        span: name.span,
+        candidates: strings(crate::dynamics::BUILTIN_NAMES),
+    });
+    (source, None)
+}
+
+/// A DH table from the robot's `link` rows; its joint count is the number of rows written.
+fn dh_source(
+    lw: &mut Lower,
+    r: &ast::Robot,
+    convention: &ast::Ident,
+) -> (RobotSource, Option<usize>) {
+    let conv = match convention.name.as_str() {
+        "standard" => DhConvention::Standard,
+        "modified" => DhConvention::Modified,
+        other => {
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::DhConvention,
+                name: other.to_string(),
+                span: convention.span,
+                candidates: strings(&["standard", "modified"]),
+            });
+            DhConvention::Standard
         }
     };
-    let is_dh = matches!(r.source, ast::RobotSource::Dh { .. });
+    let rows: Vec<&ast::Link> = (r.items.iter())
+        .filter_map(|item| match item {
+            ast::RobotItem::Link(l) => Some(l),
+            _ => None,
+        })
+        .collect();
+    let links = rows.iter().filter_map(|l| lower_link(lw, l)).collect();
+    if rows.is_empty() {
+        lw.sink.error(Error::DhWithoutLinks { span: r.span });
+    }
+    let source = RobotSource::Dh {
+        convention: conv,
+        links,
+    };
+    (source, Some(rows.len()))
+}
 
-    let mut robot = model::Robot::new(r.name.name.clone(), source, dof, r.span);
+/// The items of a robot's body into `robot`, each at most once (`link` rows aside); returns
+/// the literal of its home pose.
+fn robot_items<'a>(
+    lw: &mut Lower,
+    r: &'a ast::Robot,
+    robot: &mut model::Robot,
+) -> Option<&'a ast::Vector> {
+    let is_dh = matches!(r.source, ast::RobotSource::Dh { .. });
     let mut seen: Vec<(&str, Span)> = Vec::new();
-    let mut home_lit: Option<&ast::Vector> = None;
+    let mut home_lit = None;
     for item in &r.items {
         let (key, span) = match item {
             ast::RobotItem::Link(l) => ("link", l.span),
@@ -125,194 +125,155 @@ pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
         };
         if key != "link" {
             if let Some((_, first)) = seen.iter().find(|(k, _)| *k == key) {
-                lw.sink.push(
-                    Diagnostic::error(
-                        format!("`{key}` is given twice for robot `{}`", robot.name),
-                        span,
-                    )
-                    .with_secondary(*first, "first given here"),
-                );
+                lw.sink.error(Error::Duplicate {
+                    what: Duplicated::RobotItem {
+                        key: key.to_string(),
+                        robot: robot.name.clone(),
+                    },
+                    span,
+                    first: *first,
+                });
                 continue;
             }
             seen.push((key, span));
         }
         match item {
-            ast::RobotItem::Link(l) => {
-                if !is_dh {
-                    lw.sink.push(
-                        Diagnostic::error("`link` rows belong to a DH robot", l.span).with_hint(
-                            format!(
-                                "declare the robot as `robot {}: dh standard {{ … }}`",
-                                robot.name
-                            ),
-                        ),
-                    );
-                }
-            }
+            ast::RobotItem::Link(l) if !is_dh => lw.sink.error(Error::LinkOutsideDh {
+                robot: robot.name.clone(),
+                span: l.span,
+            }),
+            ast::RobotItem::Link(_) => {}
             ast::RobotItem::Payload(p) => {
                 if let Some(pl) = lower_payload(lw, p) {
                     robot.payload = Some(pl);
                 }
             }
-            ast::RobotItem::Standstill(modes, _) => {
-                for m in modes {
-                    if let Some(prev) = robot.modes.iter().find(|x| x.name == m.name.name) {
-                        let first = prev.span;
-                        lw.sink.push(
-                            Diagnostic::error(
-                                format!("power-saving mode `{}` is declared twice", m.name.name),
-                                m.name.span,
-                            )
-                            .with_secondary(first, "first declared here"),
-                        );
-                        continue;
-                    }
-                    let idle = lw.sink.scalar(&m.after, Quantity::Time);
-                    let idle = lw
-                        .sink
-                        .non_negative(idle, m.after.span, "the minimum idle time");
-                    let power = lw.sink.scalar(&m.power, Quantity::Power);
-                    let power = lw
-                        .sink
-                        .non_negative(power, m.power.span, "the power of a mode");
-                    if let (Some(min_idle), Some(power)) = (idle, power) {
-                        robot.modes.push(PowerMode {
-                            name: m.name.name.clone(),
-                            min_idle,
-                            power,
-                            span: m.span,
-                        });
-                    }
-                }
-            }
+            ast::RobotItem::Standstill(modes, _) => lower_modes(lw, robot, modes),
             ast::RobotItem::Property(p) => {
-                let before = lw.sink.diags.len();
-                match p.key.name.as_str() {
-                    "motors" => robot.drives = lower_drives(lw, p),
-                    "friction" => robot.friction = lower_friction(lw, p),
-                    "limits" => robot.limits = lower_limits(lw, p),
-                    "home" => {
-                        if let Some(ast::Value::Vector(v)) = value(lw, p) {
-                            home_lit = Some(v);
-                            robot.home = lw.sink.flat_in(v, None, Quantity::JointPosition);
-                        } else if !matches!(p.value, ast::PropValue::Value(ast::Value::Vector(_))) {
-                            lw.sink.push(
-                                Diagnostic::error("`home` is a vector of joint values", p.span)
-                                    .with_hint("write e.g. `home [0, 45, 180, 0, 45, 0] deg`"),
-                            );
-                        }
-                    }
-                    "gravity" => match value(lw, p) {
-                        Some(ast::Value::Vector(v)) => {
-                            if let Some(g) =
-                                lw.sink.fixed(v, 3, Quantity::LinearAcceleration, "gravity")
-                            {
-                                robot.gravity = [g[0], g[1], g[2]];
-                            }
-                        }
-                        Some(other) => lw.sink.push(Diagnostic::error(
-                            "gravity is a vector `[x, y, z] m/s^2`",
-                            other.span(),
-                        )),
-                        None => {}
-                    },
-                    _ => unknown_key(lw, &p.key, "robot parameter", ROBOT_ITEMS),
+                if let Some(v) = robot_property(lw, robot, p) {
+                    home_lit = Some(v);
                 }
-                if lw.sink.diags.len() > before {}
             }
         }
     }
+    home_lit
+}
 
-    // Per-joint lists must match the joint count when it is known.
-    if let Some(n) = robot.dof {
-        let mut counts: Vec<(&str, Option<usize>, Option<Span>)> = vec![
-            (
-                "resistance",
-                robot.drives.resistance.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "torque_constant",
-                robot
-                    .drives
-                    .torque_constant
-                    .as_ref()
-                    .and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "back_emf",
-                robot.drives.back_emf.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "gear",
-                robot.drives.gear.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "rotor_inertia",
-                robot.drives.rotor_inertia.as_ref().and_then(|v| v.count()),
-                robot.drives.span,
-            ),
-            (
-                "viscous",
-                robot.friction.viscous.as_ref().and_then(|v| v.count()),
-                robot.friction.span,
-            ),
-            (
-                "coulomb",
-                robot.friction.coulomb.as_ref().and_then(|v| v.count()),
-                robot.friction.span,
-            ),
-            (
-                "position",
-                robot.limits.position.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "velocity",
-                robot.limits.velocity.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "acceleration",
-                robot.limits.acceleration.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-            (
-                "torque",
-                robot.limits.torque.as_ref().and_then(|v| v.count()),
-                robot.limits.span,
-            ),
-        ];
-        if let (Some(h), Some(v)) = (&robot.home, home_lit) {
-            counts.push(("home", Some(h.len()), Some(v.span)));
+/// A `standstill { … }` block: the robot's power-saving modes, each name once.
+fn lower_modes(lw: &mut Lower, robot: &mut model::Robot, modes: &[ast::Mode]) {
+    for m in modes {
+        if let Some(prev) = robot.modes.iter().find(|x| x.name == m.name.name) {
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Mode(m.name.name.clone()),
+                span: m.name.span,
+                first: prev.span,
+            });
+            continue;
         }
-        for (what, count, span) in counts {
-            if let Some(c) = count
-                && c != n
-            {
-                lw.sink.push(
-                    Diagnostic::error(
-                        format!(
-                            "`{what}` has {c} values but robot `{}` has {n} joints",
-                            robot.name
-                        ),
-                        value_span(r, what).or(span).unwrap_or(r.span),
-                    )
-                    .with_hint(format!("give one value for every joint, or {n} values")),
-                );
+        let idle = lw.sink.scalar(&m.after, Quantity::Time);
+        let idle = lw
+            .sink
+            .non_negative(idle, m.after.span, "the minimum idle time");
+        let power = lw.sink.scalar(&m.power, Quantity::Power);
+        let power = lw
+            .sink
+            .non_negative(power, m.power.span, "the power of a mode");
+        if let (Some(min_idle), Some(power)) = (idle, power) {
+            robot.modes.push(PowerMode {
+                name: m.name.name.clone(),
+                min_idle,
+                power,
+                span: m.span,
+            });
+        }
+    }
+}
+
+/// One `key value` or `key { … }` property of a robot; returns the home pose's literal when
+/// it is `home`.
+fn robot_property<'a>(
+    lw: &mut Lower,
+    robot: &mut model::Robot,
+    p: &'a ast::Property,
+) -> Option<&'a ast::Vector> {
+    match p.key.name.as_str() {
+        "motors" => robot.drives = lower_drives(lw, p),
+        "friction" => robot.friction = lower_friction(lw, p),
+        "limits" => robot.limits = lower_limits(lw, p),
+        "home" => {
+            if let Some(ast::Value::Vector(v)) = value(lw, p) {
+                robot.home = lw.sink.flat_in(v, None, Quantity::JointPosition);
+                return Some(v);
+            } else if !matches!(p.value, ast::PropValue::Value(ast::Value::Vector(_))) {
+                lw.sink.error(Error::Expected {
+                    expected: Expected::HomeVector,
+                    span: p.span,
+                });
             }
         }
+        "gravity" => match value(lw, p) {
+            Some(ast::Value::Vector(v)) => {
+                let q = Quantity::LinearAcceleration;
+                if let Some(g) = lw.sink.fixed(v, 3, q, VectorOf::Gravity) {
+                    robot.gravity = [g[0], g[1], g[2]];
+                }
+            }
+            Some(other) => lw.sink.error(Error::Expected {
+                expected: Expected::Vector(VectorOf::Gravity),
+                span: other.span(),
+            }),
+            None => {}
+        },
+        _ => unknown_key(lw, &p.key, Section::Robot, ROBOT_ITEMS),
     }
-    if let (Some(h), Some(v)) = (&robot.home, home_lit)
-        && robot.dof.is_none_or(|n| h.len() == n)
-    {
-        let limits = effective_limits(&robot);
-        check_in_limits(lw, &robot, limits.as_deref(), h, v.span, "the home pose");
+    None
+}
+
+/// Per-joint lists (and the home pose) have one value per joint, or one for all: `n` joints.
+fn check_joint_counts(
+    lw: &mut Lower,
+    r: &ast::Robot,
+    robot: &model::Robot,
+    home_lit: Option<&ast::Vector>,
+    n: usize,
+) {
+    let count = |v: &Option<PerJoint<f64>>| v.as_ref().and_then(|v| v.count());
+    let (d, f, l) = (&robot.drives, &robot.friction, &robot.limits);
+    let mut counts: Vec<(&str, Option<usize>, Option<Span>)> = vec![
+        ("resistance", count(&d.resistance), d.span),
+        ("torque_constant", count(&d.torque_constant), d.span),
+        ("back_emf", count(&d.back_emf), d.span),
+        ("gear", count(&d.gear), d.span),
+        ("rotor_inertia", count(&d.rotor_inertia), d.span),
+        ("viscous", count(&f.viscous), f.span),
+        ("coulomb", count(&f.coulomb), f.span),
+        (
+            "position",
+            l.position.as_ref().and_then(|v| v.count()),
+            l.span,
+        ),
+        ("velocity", count(&l.velocity), l.span),
+        ("acceleration", count(&l.acceleration), l.span),
+        ("torque", count(&l.torque), l.span),
+    ];
+    if let (Some(h), Some(v)) = (&robot.home, home_lit) {
+        counts.push(("home", Some(h.len()), Some(v.span)));
     }
-    robot
+    for (what, count, span) in counts {
+        if let Some(c) = count
+            && c != n
+        {
+            lw.sink.error(Error::CountMismatch {
+                what: Counted::JointList {
+                    key: what.to_string(),
+                    robot: robot.name.clone(),
+                    joints: n,
+                },
+                found: c,
+                span: value_span(r, what).or(span).unwrap_or(r.span),
+            });
+        }
+    }
 }
 
 /// The position limits that apply to a robot: the declared ones, else a built-in model's own.
@@ -345,7 +306,7 @@ pub(super) fn check_in_limits(
     limits: Option<&[(f64, f64)]>,
     q: &[f64],
     span: Span,
-    what: &str,
+    what: Posed,
 ) -> bool {
     let Some(limits) = limits else {
         return true;
@@ -358,34 +319,24 @@ pub(super) fn check_in_limits(
                 &robot.source,
                 RobotSource::Dh { links, .. } if links.get(j).is_some_and(|l| l.kind == JointKind::Prismatic)
             );
-            let show = |v: f64| {
-                if angular {
-                    format!("{} deg", super::values::fmt_num(v.to_degrees()))
-                } else {
-                    format!("{} m", super::values::fmt_num(v))
-                }
+            let declared_at = robot
+                .limits
+                .span
+                .filter(|_| robot.limits.position.is_some());
+            let builtin = match &robot.source {
+                RobotSource::Builtin { name } if declared_at.is_none() => Some(name.clone()),
+                _ => None,
             };
-            let mut d = Diagnostic::error(
-                format!(
-                    "{what} puts joint {} at {}, outside its limits [{}, {}]",
-                    j + 1,
-                    show(x),
-                    show(lo),
-                    show(hi)
-                ),
+            lw.sink.error(Error::OutsideLimits {
+                what,
+                joint: j,
+                value: x,
+                limits: (lo, hi),
+                angular,
                 span,
-            )
-            .with_label(format!("joint {} out of range", j + 1));
-            d = match (robot.limits.span, &robot.source) {
-                (Some(ls), _) if robot.limits.position.is_some() => {
-                    d.with_secondary(ls, "limits declared here")
-                }
-                (_, RobotSource::Builtin { name }) => d.with_note(format!(
-                    "these are the limits of the built-in `{name}` model"
-                )),
-                _ => d,
-            };
-            lw.sink.push(d);
+                declared_at,
+                builtin,
+            });
             return false;
         }
     }
@@ -458,7 +409,7 @@ fn lower_drives(lw: &mut Lower, p: &ast::Property) -> Drives {
             _ => unknown_key(
                 lw,
                 &q.key,
-                "motor parameter",
+                Section::Motors,
                 &[
                     "resistance",
                     "torque_constant",
@@ -493,7 +444,7 @@ fn lower_friction(lw: &mut Lower, p: &ast::Property) -> Friction {
                     .sink
                     .non_negative_each(v, &literal(q), "Coulomb friction");
             }
-            _ => unknown_key(lw, &q.key, "friction parameter", &["viscous", "coulomb"]),
+            _ => unknown_key(lw, &q.key, Section::Friction, &["viscous", "coulomb"]),
         }
     }
     f
@@ -530,7 +481,7 @@ fn lower_limits(lw: &mut Lower, p: &ast::Property) -> Limits {
             _ => unknown_key(
                 lw,
                 &q.key,
-                "limit",
+                Section::Limits,
                 &["position", "velocity", "acceleration", "torque"],
             ),
         }
@@ -544,12 +495,11 @@ fn inertia6(lw: &mut Lower, v: &ast::Vector) -> Option<[f64; 6]> {
         [a, b, c] => Some([*a, *b, *c, 0.0, 0.0, 0.0]),
         [a, b, c, d, e, f] => Some([*a, *b, *c, *d, *e, *f]),
         _ => {
-            lw.sink.push(
-                Diagnostic::error(
-                    format!("an inertia has 3 values `[xx, yy, zz]` or 6 `[xx, yy, zz, xy, xz, yz]`, found {}", xs.len()),
-                    v.span,
-                ),
-            );
+            lw.sink.error(Error::CountMismatch {
+                what: Counted::Inertia,
+                found: xs.len(),
+                span: v.span,
+            });
             None
         }
     }
@@ -560,7 +510,7 @@ fn lower_payload(lw: &mut Lower, p: &ast::Payload) -> Option<Payload> {
     let mass = lw.sink.positive(m, p.mass.span, "the payload mass");
     let com = lw
         .sink
-        .fixed(&p.com, 3, Quantity::Length, "a centre of mass");
+        .fixed(&p.com, 3, Quantity::Length, VectorOf::CentreOfMass);
     let inertia = match &p.inertia {
         Some(v) => Some(inertia6(lw, v)?),
         None => None,
@@ -580,10 +530,12 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
         Some(k) if k.name == "revolute" => JointKind::Revolute,
         Some(k) if k.name == "prismatic" => JointKind::Prismatic,
         Some(k) => {
-            lw.sink.push(
-                Diagnostic::error(format!("unknown joint type `{}`", k.name), k.span)
-                    .with_hint("write `link revolute { … }` or `link prismatic { … }`"),
-            );
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::JointType,
+                name: k.name.clone(),
+                span: k.span,
+                candidates: strings(&["revolute", "prismatic"]),
+            });
             return None;
         }
     };
@@ -599,7 +551,7 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
         inertia: [0.0; 6],
         span: l.span,
     };
-    let before = lw.sink.diags.len();
+    let before = lw.sink.errors.len();
     let mut has_mass = false;
     for q in &l.props {
         match q.key.name.as_str() {
@@ -620,26 +572,22 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
                     "theta" => link.theta = v,
                     _ => {
                         has_mass = true;
-                        if v < 0.0 {
-                            lw.sink.push(
-                                Diagnostic::error("a link mass must not be negative", x.span)
-                                    .with_label("negative"),
-                            );
-                        }
+                        let _ = lw.sink.non_negative(Some(v), x.span, "a link mass");
                         link.mass = v;
                     }
                 }
             }
             "com" => match value(lw, q) {
                 Some(ast::Value::Vector(v)) => {
-                    if let Some(c) = lw.sink.fixed(v, 3, Quantity::Length, "a centre of mass") {
+                    let com = VectorOf::CentreOfMass;
+                    if let Some(c) = lw.sink.fixed(v, 3, Quantity::Length, com) {
                         link.com = [c[0], c[1], c[2]];
                     }
                 }
-                Some(other) => lw.sink.push(Diagnostic::error(
-                    "a centre of mass is a vector `[x, y, z] m`",
-                    other.span(),
-                )),
+                Some(other) => lw.sink.error(Error::Expected {
+                    expected: Expected::Vector(VectorOf::CentreOfMass),
+                    span: other.span(),
+                }),
                 None => {}
             },
             "inertia" => match value(lw, q) {
@@ -648,25 +596,22 @@ fn lower_link(lw: &mut Lower, l: &ast::Link) -> Option<DhLink> {
                         link.inertia = i;
                     }
                 }
-                Some(other) => lw.sink.push(Diagnostic::error(
-                    "an inertia is a vector `[xx, yy, zz, xy, xz, yz] kg*m^2`",
-                    other.span(),
-                )),
+                Some(other) => lw.sink.error(Error::Expected {
+                    expected: Expected::Vector(VectorOf::Inertia),
+                    span: other.span(),
+                }),
                 None => {}
             },
             _ => unknown_key(
                 lw,
                 &q.key,
-                "link parameter",
+                Section::Link,
                 &["a", "alpha", "d", "theta", "mass", "com", "inertia"],
             ),
         }
     }
     if !has_mass {
-        lw.sink.push(
-            Diagnostic::error("a DH link needs its `mass`", l.span)
-                .with_hint("add e.g. `mass 5 kg` (write `mass 0 kg` for a massless link)"),
-        );
+        lw.sink.error(Error::LinkWithoutMass { span: l.span });
     }
-    (lw.sink.diags.len() == before).then_some(link)
+    (lw.sink.errors.len() == before).then_some(link)
 }

@@ -16,7 +16,7 @@ pub mod check;
 pub mod compile;
 pub mod generate;
 pub mod graph;
-pub mod heuristic;
+pub(crate) mod heuristic;
 pub mod input;
 pub mod lns;
 pub mod pwl;
@@ -25,9 +25,10 @@ pub mod solve;
 pub use check::{CheckReport, EnergyBreakdown, check};
 pub use compile::{Compiled, Goal, compile};
 pub use input::{Inputs, MotionCurves, OpEnergy, OpInput};
-pub use solve::{MinCycle, OpResult, Schedule, min_cycle, solve, solve_at};
+pub use solve::{MinCycle, OpResult, Schedule, ScheduleOptions, min_cycle, solve, solve_at};
 
 use crate::diagnostic::Diagnostic;
+use crate::milp::{Limit, SolveError};
 use crate::model::{Cell, OpId, RobotId, ZoneId};
 use crate::span::Span;
 use compile::DisjunctionKind;
@@ -123,11 +124,21 @@ pub enum ScheduleError {
         /// The solver's status.
         status: &'static str,
     },
-    /// The solver stopped (time limit) before finding any schedule.
-    NoSolutionInTime {
-        /// The time limit, s.
-        seconds: f64,
+    /// The solver stopped at a limit before finding any schedule.
+    NoSolution {
+        /// What stopped it.
+        limit: Limit,
+        /// The time limit, s, if there was one.
+        time_limit: Option<f64>,
     },
+    /// HiGHS was not run: an option was rejected.
+    Solver(SolveError),
+}
+
+impl From<SolveError> for ScheduleError {
+    fn from(e: SolveError) -> Self {
+        ScheduleError::Solver(e)
+    }
 }
 
 fn s3(x: f64) -> String {
@@ -225,7 +236,7 @@ impl ScheduleError {
                 minimum,
                 binding,
             } => {
-                let mut d = Diagnostic::error(
+                let d = Diagnostic::error(
                     format!(
                         "cycle bound {} is below the cell's minimum cycle time {}",
                         s3(*bound),
@@ -234,73 +245,96 @@ impl ScheduleError {
                     cycle_span,
                 )
                 .with_hint(format!("use `cycle <= {:.3} s` or more", minimum));
-                match binding {
-                    Some(Binding::Chain {
-                        ops,
-                        precedences,
-                        length,
-                    }) => {
-                        let names: Vec<String> = ops.iter().map(qn).collect();
-                        d = d.with_note(format!(
-                            "binding: the precedence chain {} takes {}",
-                            names.join(" -> "),
-                            s3(*length)
-                        ));
-                        for &k in precedences {
-                            if let Some(p) = cell.precedences.get(k) {
-                                d = d.with_secondary(p.span, "precedence on the binding chain");
-                            }
-                        }
-                    }
-                    Some(Binding::Robot { robot, load }) => {
-                        let r = cell.robots.get(robot.0);
-                        d = d.with_note(format!(
-                            "binding: robot `{}` alone is busy for {}",
-                            r.map_or("?", |r| r.name.as_str()),
-                            s3(*load)
-                        ));
-                        if let Some(r) = r {
-                            d = d.with_secondary(r.span, "this robot");
-                        }
-                    }
-                    Some(Binding::Zone { zone, minimum }) => {
-                        let z = cell.zones.get(zone.0);
-                        d = d.with_note(format!(
-                            "binding: zone `{}` alone needs a cycle of {}",
-                            z.map_or("?", |z| z.name.as_str()),
-                            s3(*minimum)
-                        ));
-                        if let Some(z) = z {
-                            d = d.with_secondary(z.span, "the binding zone");
-                        }
-                    }
-                    Some(Binding::Zones(zs)) => {
-                        let names: Vec<&str> = zs
-                            .iter()
-                            .filter_map(|z| cell.zones.get(z.0).map(|z| z.name.as_str()))
-                            .collect();
-                        d = d.with_note(format!(
-                            "binding: zones {} together (no single zone does)",
-                            names.join(", ")
-                        ));
-                    }
-                    None => {}
-                }
-                d
+                binding_notes(d, cell, binding.as_ref())
             }
             ScheduleError::Unschedulable { status } => Diagnostic::error(
                 format!("the cell cannot be scheduled (solver: {status})"),
                 cell.settings.span,
             )
             .with_note("precedences may force two tasks of one robot to interleave"),
-            ScheduleError::NoSolutionInTime { seconds } => Diagnostic::error(
-                format!(
-                    "the solver found no schedule within its time limit of {}",
-                    s3(*seconds)
-                ),
-                cell.settings.span,
-            )
-            .with_hint("raise the time limit (`--time-limit`)"),
+            ScheduleError::NoSolution { limit, time_limit } => {
+                let within = match (limit, time_limit) {
+                    (Limit::Time, Some(t)) => format!("within its time limit of {}", s3(*t)),
+                    (Limit::Time, None) => "within its time limit".to_string(),
+                    (Limit::Nodes, _) => "within its node limit".to_string(),
+                    (Limit::Iterations, _) => "within its iteration limit".to_string(),
+                    (Limit::Memory, _) => "before it ran out of memory".to_string(),
+                    (Limit::Interrupt, _) => "before it was interrupted".to_string(),
+                    (Limit::Objective, _) => "within its objective limit".to_string(),
+                };
+                let d = Diagnostic::error(
+                    format!("the solver found no schedule {within}"),
+                    cell.settings.span,
+                );
+                match limit {
+                    Limit::Time => d.with_hint("raise the time limit (`--time-limit`)"),
+                    _ => d,
+                }
+            }
+            ScheduleError::Solver(e) => Diagnostic::error_without_span(e.to_string())
+                .with_note("set by the cell's `solver` settings or CELLC_HIGHS_OPTS"),
         }
     }
+}
+
+/// The note (and secondary labels) that say what binds below the minimum cycle time.
+fn binding_notes(mut d: Diagnostic, cell: &Cell, binding: Option<&Binding>) -> Diagnostic {
+    let qn = |o: &OpId| {
+        cell.operations
+            .get(o.0)
+            .map_or("?".to_string(), |o| o.qualified_name())
+    };
+    match binding {
+        Some(Binding::Chain {
+            ops,
+            precedences,
+            length,
+        }) => {
+            let names: Vec<String> = ops.iter().map(qn).collect();
+            d = d.with_note(format!(
+                "binding: the precedence chain {} takes {}",
+                names.join(" -> "),
+                s3(*length)
+            ));
+            for &k in precedences {
+                if let Some(p) = cell.precedences.get(k) {
+                    d = d.with_secondary(p.span, "precedence on the binding chain");
+                }
+            }
+        }
+        Some(Binding::Robot { robot, load }) => {
+            let r = cell.robots.get(robot.0);
+            d = d.with_note(format!(
+                "binding: robot `{}` alone is busy for {}",
+                r.map_or("?", |r| r.name.as_str()),
+                s3(*load)
+            ));
+            if let Some(r) = r {
+                d = d.with_secondary(r.span, "this robot");
+            }
+        }
+        Some(Binding::Zone { zone, minimum }) => {
+            let z = cell.zones.get(zone.0);
+            d = d.with_note(format!(
+                "binding: zone `{}` alone needs a cycle of {}",
+                z.map_or("?", |z| z.name.as_str()),
+                s3(*minimum)
+            ));
+            if let Some(z) = z {
+                d = d.with_secondary(z.span, "the binding zone");
+            }
+        }
+        Some(Binding::Zones(zs)) => {
+            let names: Vec<&str> = zs
+                .iter()
+                .filter_map(|z| cell.zones.get(z.0).map(|z| z.name.as_str()))
+                .collect();
+            d = d.with_note(format!(
+                "binding: zones {} together (no single zone does)",
+                names.join(", ")
+            ));
+        }
+        None => {}
+    }
+    d
 }
