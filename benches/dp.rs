@@ -5,14 +5,23 @@
 //!   N_tau = 30, N_nu = 50, N_t = 186 (the paper's grid), ≤ 1 s at 120 / 96 / 744.
 //! - `dp_all_runs/…`: the whole-range run plus the three refinement runs near T0
 //!   (`DpGrid::refine` = 3, the default), as `cellc energy` computes an energy function.
+//! - `dp_model/…`: path samples (inverse dynamics) and the models of every run, from a robot
+//!   model and a reference at hand (`OperationScaling::from_parts`).
 //!
-//! Run: `cargo bench --bench dp`.
+//! Each group runs twice: `wall/…` is criterion's wall-clock time, `cpu/…` the thread's CPU
+//! time (Linux `CLOCK_THREAD_CPUTIME_ID`), which stays meaningful on a shared machine.
+//!
+//! Run: `cargo bench --bench dp` (only the CPU figures: `cargo bench --bench dp -- cpu/`).
+
+mod common;
 
 use std::hint::black_box;
 
-use cellc::model::DpGrid;
+use cellc::model::{DpGrid, Regeneration};
 use cellc::scaling::OperationScaling;
 use cellc::scaling::dp::{self, DpData};
+use common::CpuTime;
+use criterion::measurement::{Measurement, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn scaling(grid: DpGrid) -> OperationScaling {
@@ -37,8 +46,8 @@ fn grids(refine: usize) -> [(&'static str, DpGrid); 3] {
     ]
 }
 
-fn forward(c: &mut Criterion) {
-    let mut g = c.benchmark_group("dp_forward");
+fn forward<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
+    let mut g = c.benchmark_group(format!("{clock}/dp_forward"));
     g.sample_size(10);
     for (name, grid) in grids(0) {
         let s = scaling(grid);
@@ -50,8 +59,8 @@ fn forward(c: &mut Criterion) {
     g.finish();
 }
 
-fn all_runs(c: &mut Criterion) {
-    let mut g = c.benchmark_group("dp_all_runs");
+fn all_runs<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
+    let mut g = c.benchmark_group(format!("{clock}/dp_all_runs"));
     g.sample_size(10);
     for (name, grid) in grids(DpGrid::default().refine) {
         let s = scaling(grid);
@@ -67,5 +76,42 @@ fn all_runs(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, forward, all_runs);
-criterion_main!(benches);
+fn model<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
+    let mut g = c.benchmark_group(format!("{clock}/dp_model"));
+    g.sample_size(10);
+    let s = scaling(DpGrid::default());
+    g.bench_function("default_40x60x1600", |b| {
+        b.iter(|| {
+            black_box(
+                OperationScaling::from_parts(
+                    s.robot.clone(),
+                    s.reference.clone(),
+                    DpGrid::default(),
+                    Regeneration::Bus,
+                )
+                .expect("DP model"),
+            )
+        })
+    });
+    g.finish();
+}
+
+fn wall(c: &mut Criterion<WallTime>) {
+    forward(c, "wall");
+    all_runs(c, "wall");
+    model(c, "wall");
+}
+
+fn cpu(c: &mut Criterion<CpuTime>) {
+    forward(c, "cpu");
+    all_runs(c, "cpu");
+    model(c, "cpu");
+}
+
+criterion_group!(wall_group, wall);
+criterion_group! {
+    name = cpu_group;
+    config = Criterion::default().with_measurement(CpuTime);
+    targets = cpu
+}
+criterion_main!(wall_group, cpu_group);
