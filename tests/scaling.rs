@@ -9,7 +9,9 @@
 
 use cellc::model::{DpGrid, Regeneration};
 use cellc::scaling::dp::{self, DpData, DpModel};
-use cellc::scaling::projected::{JointBounds, JointDrive, JointRow, PathSamples, SampleError};
+use cellc::scaling::projected::{
+    JointBounds, JointDrive, JointRow, PathSamples, SampleError, SampleLayout,
+};
 
 const J: f64 = 0.5;
 const D: f64 = 1.0;
@@ -25,10 +27,15 @@ fn exact(tf: f64) -> f64 {
 
 fn model(grid: DpGrid, torque_limit: f64) -> DpModel {
     let t0 = t0();
-    let sub = dp::DEFAULT_SUB;
+    // The bang-bang reference's acceleration flips at T0/2: a breakpoint.
+    let layout = SampleLayout {
+        steps: grid.n_tau,
+        sub: dp::DEFAULT_SUB,
+        breakpoints: vec![t0 / 2.0],
+    };
     let samples = PathSamples::from_fn(
         t0,
-        DpModel::samples_needed(&grid, sub),
+        &layout,
         vec![JointDrive::from_motor(1.0, 1.0, 0.0, 1.0)],
         vec![JointBounds {
             acceleration: A,
@@ -53,14 +60,7 @@ fn model(grid: DpGrid, torque_limit: f64) -> DpModel {
         },
     )
     .expect("samples");
-    DpModel::new(
-        &samples,
-        grid,
-        Regeneration::Full,
-        sub,
-        dp::DEFAULT_FRAC_ROWS,
-    )
-    .expect("model")
+    DpModel::new(&samples, grid, Regeneration::Full, dp::DEFAULT_FRAC_ROWS).expect("model")
 }
 
 fn grid(n_tau: usize, n_nu: usize, n_t: usize) -> DpGrid {

@@ -1,6 +1,7 @@
 //! The forward dynamic program of paper section II (eq. 15–16) on a (t, ν) grid.
 //!
-//! In: [`PathSamples`] (path-projected coefficients on a uniform τ grid), a [`DpGrid`] and a
+//! In: [`PathSamples`] (path-projected coefficients on the smooth pieces of every τ step), a
+//! [`DpGrid`] and a
 //! [`Regeneration`] model. Out: the least energy `E*(t_f)` for every `t_f` on the grid
 //! `T0 + i·dt`, `i = 0..N_t`, `dt = (stretch − 1)·T0 / (N_t − 1)`, from one forward run
 //! ([`forward`]), and the optimal ν profile at any `t_f` in range ([`trace_nu`]). One model is
@@ -24,32 +25,50 @@
 //! - ν is free at both ends (q0 is at rest there). The first step is exact: for each lateness
 //!   grid point and ν_1 the start ν_0 = 2Δ/t_1 − ν_1 is solved for, not interpolated. ν_N = 0
 //!   is on the grid, so stopping at the end needs no special case.
-//! - Energy per step: 4-point Gauss–Legendre in time over the exact τ(t) of constant u, with the
-//!   coefficients interpolated linearly between the sub-samples of the step. There is no 1/ν
-//!   singularity in time, so ν = 0 at either end of a step is fine; only ν_k = ν_k+1 = 0
-//!   (an infinite stop) is excluded.
+//! - Energy per step (eq. 8 over one step): the breakpoints of the reference inside the step
+//!   (TOPP-RA grid, spline knots, joint reversals) split it into smooth pieces; the time at which
+//!   the exact τ(t) of constant u reaches each piece's end has a closed form, and each piece is
+//!   integrated by Gauss–Legendre in time (2 to 4 nodes by its length), with the coefficients
+//!   interpolated linearly between the piece's own samples (never across a breakpoint). There is
+//!   no 1/ν singularity in time, so ν = 0 at either end of a step is fine; only
+//!   ν_k = ν_k+1 = 0 (an infinite stop) is excluded.
 //! - ν ≤ 1 by the grid; joint velocity, acceleration and torque limits are enforced at both ends
 //!   of every transition with that transition's u.
 
 use super::projected::{JointBounds, JointDrive, JointRow, PathSamples};
 use crate::model::{DpGrid, Regeneration};
 
-/// Gauss–Legendre nodes per step.
+/// Most Gauss–Legendre nodes per piece (a step without breakpoints is one piece).
 pub const NQ: usize = 4;
-/// 4-point Gauss–Legendre nodes on [0, 1].
-const GL_X: [f64; NQ] = [
-    0.069_431_844_202_973_71,
-    0.330_009_478_207_571_9,
-    0.669_990_521_792_428_1,
-    0.930_568_155_797_026_3,
-];
-/// 4-point Gauss–Legendre weights on [0, 1].
-const GL_W: [f64; NQ] = [
-    0.173_927_422_568_726_93,
-    0.326_072_577_431_273_07,
-    0.326_072_577_431_273_07,
-    0.173_927_422_568_726_93,
-];
+/// 2-point Gauss–Legendre nodes and weights on [0, 1].
+const GL2: ([f64; 2], [f64; 2]) = (
+    [0.211_324_865_405_187_1, 0.788_675_134_594_812_9],
+    [0.5, 0.5],
+);
+/// 3-point Gauss–Legendre nodes and weights on [0, 1].
+const GL3: ([f64; 3], [f64; 3]) = (
+    [0.112_701_665_379_258_3, 0.5, 0.887_298_334_620_741_7],
+    [
+        0.277_777_777_777_777_8,
+        0.444_444_444_444_444_4,
+        0.277_777_777_777_777_8,
+    ],
+);
+/// 4-point Gauss–Legendre nodes and weights on [0, 1].
+const GL4: ([f64; 4], [f64; 4]) = (
+    [
+        0.069_431_844_202_973_71,
+        0.330_009_478_207_571_9,
+        0.669_990_521_792_428_1,
+        0.930_568_155_797_026_3,
+    ],
+    [
+        0.173_927_422_568_726_93,
+        0.326_072_577_431_273_07,
+        0.326_072_577_431_273_07,
+        0.173_927_422_568_726_93,
+    ],
+);
 
 /// Cost of an unreachable state; finite so that the inner loop never meets `inf − inf`.
 pub(crate) const BIG: Cost = 1e30;
@@ -62,8 +81,8 @@ pub(crate) type Cost = f32;
 const BIG64: f64 = BIG as f64;
 const UNREACHABLE64: f64 = UNREACHABLE as f64;
 
-/// Sub-samples per τ step used for the transition cost (the coefficients are interpolated
-/// linearly between them).
+/// Sub-samples per τ step used for the transition cost: no sample interval is longer than
+/// Δ/`DEFAULT_SUB` (the coefficients are interpolated linearly between the samples of a piece).
 pub const DEFAULT_SUB: usize = 8;
 
 /// Why the DP cannot run.
@@ -71,7 +90,7 @@ pub const DEFAULT_SUB: usize = 8;
 pub enum DpError {
     /// A grid size out of range.
     BadGrid(&'static str),
-    /// `PathSamples::n` differs from `N_τ · sub + 1`.
+    /// The path samples were laid out for another number of τ steps than `N_τ`.
     SampleCount {
         /// Needed.
         expected: usize,
@@ -99,7 +118,7 @@ impl std::fmt::Display for DpError {
         match self {
             DpError::BadGrid(what) => write!(f, "invalid DP grid: {what}"),
             DpError::SampleCount { expected, found } => {
-                write!(f, "DP needs {expected} path samples, got {found}")
+                write!(f, "DP needs path samples of {expected} steps, got {found}")
             }
             DpError::OutOfRange { duration, min, max } => write!(
                 f,
@@ -113,53 +132,106 @@ impl std::fmt::Display for DpError {
     }
 }
 
-/// Where a step's quadrature nodes fall, for one (ν_k, ν_k+1) pair; the same for every k.
-#[derive(Debug, Clone, Copy)]
+/// One (ν_k, ν_k+1) pair: step duration and τ̈; the same for every k.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Geometry {
     /// Step duration h, s (eq. 13).
     pub h: f64,
     /// τ̈ within the step, 1/s.
     pub u: f64,
-    /// Sub-interval index of each node within the step.
-    m: [u32; NQ],
-    /// Fraction within that sub-interval.
-    w: [f64; NQ],
-    /// ν at each node.
-    nu: [f64; NQ],
-    /// Quadrature weight times h, s.
-    wt: [f64; NQ],
+    /// ν at the start and the end of the step.
+    nu0: f64,
+    nu1: f64,
 }
 
 impl Geometry {
-    /// Node positions of a step of length `delta` in τ with `sub` sub-intervals; `None` when
-    /// both ν are zero (an infinite stop).
-    pub(crate) fn new(delta: f64, sub: usize, nu0: f64, nu1: f64) -> Option<Geometry> {
+    /// The pair over a step of length `delta` in τ; `None` when both ν are zero (an infinite
+    /// stop).
+    pub(crate) fn new(delta: f64, nu0: f64, nu1: f64) -> Option<Geometry> {
         let s = nu0 + nu1;
         if s <= 0.0 {
             return None;
         }
         let h = 2.0 * delta / s; // eq. (13) with u constant
-        let u = (nu1 - nu0) / h;
-        let mut g = Geometry {
+        Some(Geometry {
             h,
-            u,
-            m: [0; NQ],
-            w: [0.0; NQ],
-            nu: [0.0; NQ],
-            wt: [0.0; NQ],
+            u: (nu1 - nu0) / h,
+            nu0,
+            nu1,
+        })
+    }
+}
+
+/// Pairs whose step costs are evaluated together ([`DpModel::costs`]).
+const LANES: usize = 8;
+
+/// Up to `L` pairs in structure-of-arrays form; unused lanes repeat the first pair.
+struct Lanes<const L: usize> {
+    nu0: [f64; L],
+    nu1: [f64; L],
+    u: [f64; L],
+    h: [f64; L],
+}
+
+impl<const L: usize> Lanes<L> {
+    /// `pairs` must not be empty; only its first `L` are taken.
+    fn new(pairs: &[Geometry]) -> Lanes<L> {
+        let first = pairs.first().copied().unwrap_or(Geometry {
+            h: 1.0,
+            u: 0.0,
+            nu0: 1.0,
+            nu1: 1.0,
+        });
+        let mut l = Lanes {
+            nu0: [first.nu0; L],
+            nu1: [first.nu1; L],
+            u: [first.u; L],
+            h: [first.h; L],
         };
-        for q in 0..NQ {
-            let x = GL_X[q];
-            // τ(t) − τ_k = ν_k t + u t²/2 with t = x h, as a fraction of Δ.
-            let phi = (2.0 * nu0 * x + (nu1 - nu0) * x * x) / s;
-            let pos = (phi * sub as f64).clamp(0.0, sub as f64);
-            let m = (pos.floor() as usize).min(sub - 1);
-            g.m[q] = m as u32;
-            g.w[q] = pos - m as f64;
-            g.nu[q] = nu0 + (nu1 - nu0) * x;
-            g.wt[q] = GL_W[q] * h;
+        for (i, g) in pairs.iter().take(L).enumerate() {
+            (l.nu0[i], l.nu1[i], l.u[i], l.h[i]) = (g.nu0, g.nu1, g.u, g.h);
         }
-        Some(g)
+        l
+    }
+
+    /// Per lane, the time after the step's start at which τ(t) − τ_k = ν_k t + u t²/2 reaches
+    /// the fraction `phi` of the step: `2φΔ / (ν_k + √((1 − φ) ν_k² + φ ν_k+1²))`, the root
+    /// without cancellation (ν² at φ is `ν_k² + 2uφΔ`, a convex combination of the ends' ν²).
+    #[inline(always)]
+    fn time_at(&self, phi: f64, delta: f64) -> [f64; L] {
+        let mut t = [0.0; L];
+        for i in 0..L {
+            let (a, b) = (self.nu0[i], self.nu1[i]);
+            // > 0 for φ > 0 unless both ν are 0 (no such pair exists).
+            let den = a + ((1.0 - phi) * a * a + phi * b * b).sqrt();
+            t[i] = 2.0 * phi * delta / den;
+        }
+        t
+    }
+}
+
+/// One smooth piece of a step as the quadrature sees it, in fractions φ of the step's τ range.
+#[derive(Debug, Clone, Copy)]
+struct Span {
+    /// Start, φ ∈ [0, 1).
+    lo: f64,
+    /// End, φ ∈ (lo, 1]; exactly 1 for the step's last piece.
+    hi: f64,
+    /// Sample intervals per unit φ: `cells / (hi − lo)`.
+    scale: f64,
+    /// Index of the piece's first sample interval in the cell tables.
+    cell: u32,
+    /// Sample intervals (≥ 1).
+    cells: u32,
+    /// Gauss–Legendre nodes on it, 2..=NQ.
+    nq: u8,
+}
+
+impl Span {
+    /// Nodes for a piece spanning `len` of its step: NQ for a whole step, down to 2 for short
+    /// pieces (between close breakpoints the integrand is nearly a low-degree polynomial).
+    fn nodes(len: f64) -> u8 {
+        (NQ as f64 * len).ceil().clamp(2.0, NQ as f64) as u8
     }
 }
 
@@ -186,14 +258,17 @@ pub struct DpModel {
     pub delta: f64,
     /// Lateness (and t_f) grid spacing, s.
     pub dt: f64,
-    /// Sub-samples per step.
-    pub sub: usize,
     /// The ν grid, increasing, `nu[0] = 0`, `nu[N_ν−1] = 1`.
     pub nu: Vec<f64>,
     dof: usize,
-    /// Per sub-interval: 9 summed power-polynomial coefficients and their slopes (Full, Bus).
+    /// The smooth pieces of every step, step-major.
+    spans: Vec<Span>,
+    /// First span of each step; `N_τ + 1` entries.
+    step_spans: Vec<u32>,
+    /// Per sample interval ("cell") of every piece: 9 summed power-polynomial coefficients and
+    /// their slopes over the cell (Full, Bus).
     poly: Vec<[f64; 18]>,
-    /// Per sub-interval and joint: a, b, c, d, dq and their slopes (None).
+    /// Per cell and joint: a, b, c, d, dq and their slopes (None).
     joint: Vec<[f64; 10]>,
     drives: Vec<JointDrive>,
     bounds: Vec<JointBounds>,
@@ -227,6 +302,11 @@ pub struct DpData {
     /// Reach edges of the grid rows of every kept layer (`N_ν` per layer).
     layer_edges: Vec<Edge>,
     kept: bool,
+    /// The transitions of one target row whose costs are evaluated together: their index
+    /// (source or lateness), pair and cost (capacity for the largest batch, so no allocation).
+    batch: Vec<(u32, Geometry)>,
+    batch_geo: Vec<Geometry>,
+    batch_cost: Vec<f64>,
 }
 
 /// The exact reach boundary of one row of a layer: the least reachable lateness `pos` (grid
@@ -354,6 +434,7 @@ impl DpData {
     pub fn new(model: &DpModel) -> DpData {
         let n = model.nu.len() * model.grid.n_t;
         let r = model.vnu.len() * model.grid.n_t;
+        let m = model.batch_size();
         DpData {
             prev: vec![BIG; r],
             next: vec![BIG; n],
@@ -363,7 +444,19 @@ impl DpData {
             layers: Vec::new(),
             layer_edges: Vec::new(),
             kept: false,
+            batch: Vec::with_capacity(m),
+            batch_geo: Vec::with_capacity(m),
+            batch_cost: Vec::with_capacity(m),
         }
+    }
+
+    /// Evaluates the costs of step k of the batched transitions into `batch_cost`.
+    fn run_batch(&mut self, model: &DpModel, k: usize) {
+        self.batch_geo.clear();
+        self.batch_geo.extend(self.batch.iter().map(|b| b.1));
+        self.batch_cost.clear();
+        self.batch_cost.resize(self.batch.len(), 0.0);
+        model.costs(k, &self.batch_geo, &mut self.batch_cost);
     }
 }
 
@@ -428,6 +521,91 @@ fn power_poly(rows: &[JointRow], drives: &[JointDrive]) -> [f64; 9] {
     c
 }
 
+/// The total power (eq. 5, 7) from the coefficients `c` of [`power_poly`] and their slopes over
+/// a cell, at fraction `w` of the cell.
+#[inline]
+fn power_at(c: &[f64; 18], w: f64, u: f64, nu: f64) -> f64 {
+    let co = |i: usize| c[i] + w * c[9 + i];
+    u * (co(0) * u + co(3) + nu * (co(2) + nu * co(1)))
+        + co(8)
+        + nu * (co(7) + nu * (co(6) + nu * (co(5) + nu * co(4))))
+}
+
+/// The quadrature's view of [`PathSamples`]: spans per step and per-cell coefficient tables.
+struct CostTables {
+    spans: Vec<Span>,
+    step_spans: Vec<u32>,
+    poly: Vec<[f64; 18]>,
+    joint: Vec<[f64; 10]>,
+}
+
+impl CostTables {
+    fn new(samples: &PathSamples, drives: &[JointDrive], delta: f64) -> CostTables {
+        let n_cells: usize = samples.pieces.iter().map(|p| p.cells).sum();
+        let mut t = CostTables {
+            spans: Vec::with_capacity(samples.pieces.len()),
+            step_spans: Vec::with_capacity(samples.steps + 1),
+            poly: Vec::with_capacity(n_cells),
+            joint: Vec::with_capacity(n_cells * samples.dof),
+        };
+        for k in 0..samples.steps {
+            t.step_spans.push(t.spans.len() as u32);
+            let start = k as f64 * delta;
+            let pieces = samples.step_pieces(k);
+            for (i, p) in pieces.iter().enumerate() {
+                let lo = ((p.lo - start) / delta).clamp(0.0, 1.0);
+                let hi = if i + 1 == pieces.len() {
+                    1.0
+                } else {
+                    ((p.hi - start) / delta).clamp(lo, 1.0)
+                };
+                t.spans.push(Span {
+                    lo,
+                    hi,
+                    scale: p.cells as f64 / (hi - lo).max(f64::MIN_POSITIVE),
+                    cell: t.poly.len() as u32,
+                    cells: p.cells as u32,
+                    nq: Span::nodes(hi - lo),
+                });
+                for c in 0..p.cells {
+                    t.push_cell(
+                        samples.sample(p.first + c),
+                        samples.sample(p.first + c + 1),
+                        drives,
+                    );
+                }
+            }
+        }
+        t.step_spans.push(t.spans.len() as u32);
+        t
+    }
+
+    /// The tables of the cell between sample rows `r0` and `r1`.
+    fn push_cell(&mut self, r0: &[JointRow], r1: &[JointRow], drives: &[JointDrive]) {
+        let (c0, c1) = (power_poly(r0, drives), power_poly(r1, drives));
+        let mut p = [0.0; 18];
+        p[..9].copy_from_slice(&c0);
+        for (slope, (a, b)) in p[9..].iter_mut().zip(c0.iter().zip(&c1)) {
+            *slope = b - a;
+        }
+        self.poly.push(p);
+        for (a, b) in r0.iter().zip(r1) {
+            self.joint.push([
+                a.a,
+                a.b,
+                a.c,
+                a.d,
+                a.dq,
+                b.a - a.a,
+                b.b - a.b,
+                b.c - a.c,
+                b.d - a.d,
+                b.dq - a.dq,
+            ]);
+        }
+    }
+}
+
 /// Grading of the ν grid of the refinement runs near T0 ([`DpGrid::level`]):
 /// `ν_j = 1 − (1 − j/(N_ν − 1))^NU_GRADING`.
 ///
@@ -483,11 +661,6 @@ impl Pair {
 }
 
 impl DpModel {
-    /// Number of path samples the model needs: `N_τ · sub + 1`.
-    pub fn samples_needed(grid: &DpGrid, sub: usize) -> usize {
-        grid.n_tau * sub + 1
-    }
-
     /// Checks a grid before anything is sampled.
     pub fn check_grid(grid: &DpGrid) -> Result<(), DpError> {
         if grid.n_tau < 1 || grid.n_tau > 100_000 {
@@ -517,27 +690,22 @@ impl DpModel {
         Ok(())
     }
 
-    /// Builds the model from samples taken at `N_τ · sub + 1` uniform τ points, with
+    /// Builds the model from samples laid out for `N_τ` steps ([`PathSamples::steps`]), with
     /// `frac_rows` virtual rows per ν gap (1 reproduces the paper's grid-to-grid transitions).
     pub fn new(
         samples: &PathSamples,
         grid: DpGrid,
         regen: Regeneration,
-        sub: usize,
         frac_rows: usize,
     ) -> Result<DpModel, DpError> {
         Self::check_grid(&grid)?;
-        if sub == 0 || sub > 1000 {
-            return Err(DpError::BadGrid("sub-samples per step must be 1..=1000"));
-        }
         if frac_rows == 0 || frac_rows > 64 {
             return Err(DpError::BadGrid("fractional rows per gap must be 1..=64"));
         }
-        let expected = Self::samples_needed(&grid, sub);
-        if samples.n != expected {
+        if samples.steps != grid.n_tau || samples.step_start.len() != grid.n_tau + 1 {
             return Err(DpError::SampleCount {
-                expected,
-                found: samples.n,
+                expected: grid.n_tau,
+                found: samples.steps,
             });
         }
         let dof = samples.dof;
@@ -561,36 +729,10 @@ impl DpModel {
         let bounds = samples.effective_bounds();
         let drives = samples.drives.clone();
 
-        let n_int = grid.n_tau * sub;
-        let mut poly = Vec::with_capacity(n_int);
-        let mut joint = Vec::with_capacity(n_int * dof);
-        for s in 0..n_int {
-            let (r0, r1) = (samples.sample(s), samples.sample(s + 1));
-            let (c0, c1) = (power_poly(r0, &drives), power_poly(r1, &drives));
-            let mut p = [0.0; 18];
-            p[..9].copy_from_slice(&c0);
-            for (slope, (a, b)) in p[9..].iter_mut().zip(c0.iter().zip(&c1)) {
-                *slope = b - a;
-            }
-            poly.push(p);
-            for (a, b) in r0.iter().zip(r1) {
-                joint.push([
-                    a.a,
-                    a.b,
-                    a.c,
-                    a.d,
-                    a.dq,
-                    b.a - a.a,
-                    b.b - a.b,
-                    b.c - a.c,
-                    b.d - a.d,
-                    b.dq - a.dq,
-                ]);
-            }
-        }
+        let tables = CostTables::new(samples, &drives, delta);
         let mut node_rows = Vec::with_capacity((grid.n_tau + 1) * dof);
         for k in 0..=grid.n_tau {
-            node_rows.extend_from_slice(samples.sample(k * sub));
+            node_rows.extend_from_slice(samples.sample(samples.node_sample(k)));
         }
         let mut uint = Vec::with_capacity((grid.n_tau + 1) * n_rows);
         for k in 0..=grid.n_tau {
@@ -605,11 +747,12 @@ impl DpModel {
             t0,
             delta,
             dt,
-            sub,
             nu,
             dof,
-            poly,
-            joint,
+            spans: tables.spans,
+            step_spans: tables.step_spans,
+            poly: tables.poly,
+            joint: tables.joint,
             drives,
             bounds,
             node_rows,
@@ -633,13 +776,20 @@ impl DpModel {
             if !on_grid && r.abs_diff(target) >= fr {
                 continue;
             }
-            if let Some(p) = Geometry::new(self.delta, self.sub, v0, v1)
+            if let Some(p) = Geometry::new(self.delta, v0, v1)
                 .and_then(|g| Pair::new(g, self.delta, self.dt, self.grid.n_t))
             {
                 out.push((r, p));
             }
         }
         out
+    }
+
+    /// The largest batch of transitions [`forward`] evaluates together: the sources of a row, or
+    /// the lateness points of the first step.
+    fn batch_size(&self) -> usize {
+        let m = self.sources.iter().map(Vec::len).max().unwrap_or(0);
+        m.max(self.grid.n_t)
     }
 
     /// The t_f grid: `T0 + i·dt`, i = 0..N_t.
@@ -653,72 +803,174 @@ impl DpModel {
         &self.node_rows[k * self.dof..(k + 1) * self.dof]
     }
 
-    /// Energy of step k (τ from kΔ to (k+1)Δ) with node geometry `g`, J (eq. 8 over one step).
-    #[inline]
+    /// Energy of step k (τ from kΔ to (k+1)Δ) for the pair `g`, J (eq. 8 over one step).
     fn cost(&self, k: usize, g: &Geometry) -> f64 {
-        let base = k * self.sub;
-        let u = g.u;
-        let mut e = 0.0;
+        self.lane_costs::<1>(k, &Lanes::new(std::slice::from_ref(g)))[0]
+    }
+
+    /// Energies of step k for every pair of `pairs` into `out` (as long), J: [`LANES`] pairs at a
+    /// time, so that the quadrature vectorises across pairs. The same arithmetic per pair as
+    /// [`cost`](Self::cost), so the same values.
+    fn costs(&self, k: usize, pairs: &[Geometry], out: &mut [f64]) {
+        for (chunk, o) in pairs.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let e = self.lane_costs::<LANES>(k, &Lanes::new(chunk));
+            o.copy_from_slice(&e[..o.len()]);
+        }
+    }
+
+    /// Energies of step k for every lane of `l` under the model's regeneration.
+    #[inline(always)]
+    fn lane_costs<const L: usize>(&self, k: usize, l: &Lanes<L>) -> [f64; L] {
         match self.regen {
-            Regeneration::Full | Regeneration::Bus => {
-                let bus = self.regen == Regeneration::Bus;
-                for q in 0..NQ {
-                    let c = &self.poly[base + g.m[q] as usize];
-                    let w = g.w[q];
-                    let co = |i: usize| c[i] + w * c[9 + i];
-                    let nu = g.nu[q];
-                    let p = u * (co(0) * u + co(3) + nu * (co(2) + nu * co(1)))
-                        + co(8)
-                        + nu * (co(7) + nu * (co(6) + nu * (co(5) + nu * co(4))));
-                    e += g.wt[q] * if bus { p.max(0.0) } else { p };
-                }
+            Regeneration::Full => {
+                self.integrate(k, l, |cell, w, nu, u| power_at(&self.poly[cell], w, u, nu))
             }
-            Regeneration::None => {
-                for q in 0..NQ {
-                    let s = (base + g.m[q] as usize) * self.dof;
-                    let w = g.w[q];
-                    let nu = g.nu[q];
-                    let mut p = 0.0;
-                    for (c, dr) in self.joint[s..s + self.dof].iter().zip(&self.drives) {
-                        let a = c[0] + w * c[5];
-                        let b = c[1] + w * c[6];
-                        let cc = c[2] + w * c[7];
-                        let d = c[3] + w * c[8];
-                        let dq = c[4] + w * c[9];
-                        let t = a * u + (b * nu + cc) * nu + d; // eq. (5)
-                        let pi = dr.copper * t * t + dr.emf * t * dq * nu; // eq. (7)
-                        p += pi.max(0.0);
-                    }
-                    e += g.wt[q] * p;
+            Regeneration::Bus => self.integrate(k, l, |cell, w, nu, u| {
+                power_at(&self.poly[cell], w, u, nu).max(0.0)
+            }),
+            Regeneration::None => self.integrate(k, l, |cell, w, nu, u| {
+                let s = cell * self.dof;
+                let mut p = 0.0;
+                for (c, dr) in self.joint[s..s + self.dof].iter().zip(&self.drives) {
+                    let a = c[0] + w * c[5];
+                    let b = c[1] + w * c[6];
+                    let cc = c[2] + w * c[7];
+                    let d = c[3] + w * c[8];
+                    let dq = c[4] + w * c[9];
+                    let t = a * u + (b * nu + cc) * nu + d; // eq. (5)
+                    let pi = dr.copper * t * t + dr.emf * t * dq * nu; // eq. (7)
+                    p += pi.max(0.0);
+                }
+                p
+            }),
+        }
+    }
+
+    /// `∫ power dt` over step k for every lane: per smooth piece, Gauss–Legendre in time
+    /// between the times τ(t) reaches the piece's ends. `power(cell, w, ν, u)` is the power with
+    /// the coefficients of sample interval `cell` at fraction `w` of it.
+    #[inline(always)]
+    fn integrate<const L: usize>(
+        &self,
+        k: usize,
+        l: &Lanes<L>,
+        power: impl Fn(usize, f64, f64, f64) -> f64,
+    ) -> [f64; L] {
+        let (a, b) = (self.step_spans[k] as usize, self.step_spans[k + 1] as usize);
+        let spans = self.spans.get(a..b).unwrap_or(&[]);
+        let (mut t_lo, mut e) = ([0.0; L], [0.0; L]);
+        for sp in spans {
+            let t_hi = if sp.hi >= 1.0 {
+                l.h
+            } else {
+                l.time_at(sp.hi, self.delta)
+            };
+            let mut len = [0.0; L];
+            for i in 0..L {
+                len[i] = t_hi[i] - t_lo[i];
+            }
+            let part = match sp.nq {
+                2 => self.span_sum(sp, l, &t_lo, &len, &GL2, &power),
+                3 => self.span_sum(sp, l, &t_lo, &len, &GL3, &power),
+                _ => self.span_sum(sp, l, &t_lo, &len, &GL4, &power),
+            };
+            for i in 0..L {
+                e[i] += part[i] * len[i];
+            }
+            t_lo = t_hi;
+        }
+        e
+    }
+
+    /// The Gauss–Legendre sums `Σ w_q power(t_q)` of one span for every lane, the span starting
+    /// at `t_lo` and `len` long.
+    #[inline(always)]
+    fn span_sum<const N: usize, const L: usize>(
+        &self,
+        sp: &Span,
+        l: &Lanes<L>,
+        t_lo: &[f64; L],
+        len: &[f64; L],
+        rule: &([f64; N], [f64; N]),
+        power: &impl Fn(usize, f64, f64, f64) -> f64,
+    ) -> [f64; L] {
+        let half = 0.5 / self.delta;
+        let mut part = [0.0; L];
+        for q in 0..N {
+            let (mut nu, mut pos) = ([0.0; L], [0.0; L]);
+            for i in 0..L {
+                let t = t_lo[i] + rule.0[q] * len[i];
+                nu[i] = (l.nu0[i] + l.u[i] * t).max(0.0);
+                // τ − τ_k = t (ν_k + ν)/2: both terms ≥ 0, no cancellation.
+                pos[i] = (t * (l.nu0[i] + nu[i]) * half - sp.lo) * sp.scale;
+            }
+            if sp.cells == 1 {
+                let c = sp.cell as usize;
+                for i in 0..L {
+                    part[i] += rule.1[q] * power(c, pos[i].clamp(0.0, 1.0), nu[i], l.u[i]);
+                }
+            } else {
+                let top = sp.cells as f64;
+                for i in 0..L {
+                    let p = pos[i].clamp(0.0, top);
+                    let c = (p as u32).min(sp.cells - 1);
+                    let cell = (sp.cell + c) as usize;
+                    part[i] += rule.1[q] * power(cell, p - c as f64, nu[i], l.u[i]);
                 }
             }
         }
-        e
+        part
     }
 
     /// Energy of step k from ν0 to ν1 (any values in [0, 1]), or `None` if the transition
     /// breaks a limit or is an infinite stop.
     pub fn step_energy(&self, k: usize, nu0: f64, nu1: f64) -> Option<f64> {
+        self.transition(k, nu0, nu1).map(|g| self.cost(k, &g))
+    }
+
+    /// The pair of step k from ν0 to ν1, or `None` if it breaks a limit or is an infinite stop.
+    fn transition(&self, k: usize, nu0: f64, nu1: f64) -> Option<Geometry> {
         if k >= self.grid.n_tau {
             return None;
         }
-        let g = Geometry::new(self.delta, self.sub, nu0, nu1)?;
+        let g = Geometry::new(self.delta, nu0, nu1)?;
         let i0 = u_interval(self.rows_at_node(k), &self.bounds, nu0);
         let i1 = u_interval(self.rows_at_node(k + 1), &self.bounds, nu1);
-        if !(admits(i0, g.u) && admits(i1, g.u)) {
-            return None;
-        }
-        Some(self.cost(k, &g))
+        (admits(i0, g.u) && admits(i1, g.u)).then_some(g)
     }
 
     /// Energy of the whole path at constant ν (linear time scaling to duration T0/ν), J;
     /// `INFINITY` if a limit is broken.
     pub fn constant_nu_energy(&self, nu: f64) -> f64 {
-        let mut e = 0.0;
+        self.constant_nu_energies(&[nu])[0]
+    }
+
+    /// [`constant_nu_energy`](Self::constant_nu_energy) at every ν of `nus`, the step costs
+    /// evaluated together.
+    pub fn constant_nu_energies(&self, nus: &[f64]) -> Vec<f64> {
+        let n = nus.len();
+        let mut e = vec![0.0; n];
+        let mut idx = Vec::with_capacity(n);
+        let mut geo = Vec::with_capacity(n);
+        let mut cost = Vec::with_capacity(n);
         for k in 0..self.grid.n_tau {
-            match self.step_energy(k, nu, nu) {
-                Some(v) => e += v,
-                None => return f64::INFINITY,
+            idx.clear();
+            geo.clear();
+            for (i, &nu) in nus.iter().enumerate() {
+                if e[i] == f64::INFINITY {
+                    continue;
+                }
+                if let Some(g) = self.transition(k, nu, nu) {
+                    idx.push(i);
+                    geo.push(g);
+                } else {
+                    e[i] = f64::INFINITY;
+                }
+            }
+            cost.resize(geo.len(), 0.0);
+            self.costs(k, &geo, &mut cost);
+            for (&i, &c) in idx.iter().zip(&cost) {
+                e[i] += c;
             }
         }
         e
@@ -778,6 +1030,41 @@ fn expand(
     }
 }
 
+/// The first layer J_1, exact from t = 0: for each lateness grid point and ν_1 the start
+/// ν_0 = 2Δ/t_1 − ν_1 (eq. 13) is solved for, not interpolated; costs batched per ν_1.
+fn first_step(model: &DpModel, data: &mut DpData) {
+    let nt = model.grid.n_t;
+    let delta = model.delta;
+    for (l, &v1) in model.nu.iter().enumerate() {
+        data.batch.clear();
+        for i in 0..nt {
+            let t1 = delta + i as f64 * model.dt;
+            let v0 = 2.0 * delta / t1 - v1; // eq. (13): h = 2Δ/(ν_0 + ν_1)
+            if (-1e-12..=1.0 + 1e-12).contains(&v0)
+                && let Some(g) = model.transition(0, v0.clamp(0.0, 1.0), v1)
+            {
+                data.batch.push((i as u32, g));
+            }
+        }
+        data.run_batch(model, 0);
+        let row = &mut data.next[l * nt..(l + 1) * nt];
+        row.fill(BIG);
+        for (&(i, _), &e) in data.batch.iter().zip(&data.batch_cost) {
+            row[i as usize] = e as Cost;
+        }
+        // Reach edge: the least t_1 is 2Δ/(1 + ν_1), with ν_0 = 1.
+        let cand = match model.step_energy(0, 1.0, v1) {
+            Some(e) => Edge {
+                lo: 0,
+                pos: (2.0 * delta / (1.0 + v1) - delta) / model.dt,
+                val: e,
+            },
+            None => Edge::NONE,
+        };
+        data.grid_edge[l] = Edge::finish(row, cand);
+    }
+}
+
 /// Runs the DP forward; returns `E*(t_f)` on [`DpModel::durations`] (`INFINITY` where no
 /// trajectory reaches). With `keep`, every layer is stored in `data` for [`trace_nu`].
 pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
@@ -791,6 +1078,7 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         || data.lo.len() != n_rows
         || data.edge.len() != n_rows
         || data.grid_edge.len() != n_nu
+        || data.batch.capacity() < model.batch_size()
     {
         *data = DpData::new(model);
     }
@@ -802,32 +1090,7 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         data.layer_edges.reserve(n_nu * n_tau);
     }
 
-    // First step, exact from t = 0 (ν_0 solved for each lateness and ν_1).
-    let delta = model.delta;
-    for (l, &v1) in model.nu.iter().enumerate() {
-        let row = &mut data.next[l * nt..(l + 1) * nt];
-        for (i, slot) in row.iter_mut().enumerate() {
-            let t1 = delta + i as f64 * model.dt;
-            let v0 = 2.0 * delta / t1 - v1; // eq. (13): h = 2Δ/(ν_0 + ν_1)
-            *slot = if (-1e-12..=1.0 + 1e-12).contains(&v0) {
-                model
-                    .step_energy(0, v0.clamp(0.0, 1.0), v1)
-                    .map_or(BIG, |e| e as Cost)
-            } else {
-                BIG
-            };
-        }
-        // Reach edge: the least t_1 is 2Δ/(1 + ν_1), with ν_0 = 1.
-        let cand = match model.step_energy(0, 1.0, v1) {
-            Some(e) => Edge {
-                lo: 0,
-                pos: (2.0 * delta / (1.0 + v1) - delta) / model.dt,
-                val: e,
-            },
-            None => Edge::NONE,
-        };
-        data.grid_edge[l] = Edge::finish(row, cand);
-    }
+    first_step(model, data);
     if keep {
         data.layers.extend_from_slice(&data.next);
         data.layer_edges.extend_from_slice(&data.grid_edge);
@@ -845,14 +1108,20 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         );
         data.next.fill(BIG);
         for l in 0..n_nu {
+            // The feasible transitions into row l, their costs evaluated together: once per
+            // (k, ν_k, ν_k+1), eq. (16).
+            data.batch.clear();
+            for (i, &(r, p)) in model.sources[l].iter().enumerate() {
+                if data.lo[r] + p.shift < nt && model.feasible(k, r, l * fr, p.geo.u) {
+                    data.batch.push((i as u32, p.geo));
+                }
+            }
+            data.run_batch(model, k);
             let dst = &mut data.next[l * nt..(l + 1) * nt];
             let mut cand = Edge::NONE;
-            for &(r, p) in &model.sources[l] {
+            for (&(i, _), &v) in data.batch.iter().zip(&data.batch_cost) {
+                let (r, p) = model.sources[l][i as usize];
                 let lo = data.lo[r];
-                if lo + p.shift >= nt || !model.feasible(k, r, l * fr, p.geo.u) {
-                    continue;
-                }
-                let v = model.cost(k, &p.geo); // once per (k, ν_k, ν_k+1), eq. (16)
                 let src = &data.prev[r * nt..(r + 1) * nt];
                 relax(dst, src, lo, p.shift, p.frac as Cost, v as Cost);
                 // Reach edge: grid point lo + shift reads lateness lo − frac, between the
@@ -1053,7 +1322,7 @@ pub fn trace_nu(model: &DpModel, data: &DpData, duration: f64) -> Result<NuProfi
                 at[n_tau]
             } else {
                 let (rn, pn) = (idx[k + 2], at[k + 2]);
-                let Some(p) = Geometry::new(model.delta, model.sub, model.vnu[c], model.vnu[rn])
+                let Some(p) = Geometry::new(model.delta, model.vnu[c], model.vnu[rn])
                     .and_then(|g| Pair::new(g, model.delta, model.dt, nt))
                 else {
                     continue;
@@ -1080,7 +1349,7 @@ pub fn trace_nu(model: &DpModel, data: &DpData, duration: f64) -> Result<NuProfi
     let mut nu: Vec<f64> = idx.iter().map(|&r| model.vnu[r]).collect();
     // The first step takes whatever time the others leave: exact duration whenever ν_0 ∈ [0, 1].
     let rest: f64 = (1..n_tau)
-        .filter_map(|k| Geometry::new(model.delta, model.sub, nu[k], nu[k + 1]))
+        .filter_map(|k| Geometry::new(model.delta, nu[k], nu[k + 1]))
         .map(|g| g.h)
         .sum();
     let t1 = (duration - rest).max(1e-300);
@@ -1092,8 +1361,8 @@ pub fn trace_nu(model: &DpModel, data: &DpData, duration: f64) -> Result<NuProfi
     let mut now = 0.0;
     t.push(0.0);
     for k in 0..n_tau {
-        let g = Geometry::new(model.delta, model.sub, nu[k], nu[k + 1])
-            .ok_or(DpError::Infeasible { duration })?;
+        let g =
+            Geometry::new(model.delta, nu[k], nu[k + 1]).ok_or(DpError::Infeasible { duration })?;
         path_energy += model.cost(k, &g);
         now += g.h;
         t.push(now);
@@ -1136,8 +1405,12 @@ impl DpModel {
 /// off its grid (near T0 the lateness grid cannot follow ν slightly below 1 exactly).
 pub fn energy_function(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
     let mut e = forward(model, data, keep);
-    for (v, &tf) in e.iter_mut().zip(&model.durations()) {
-        let lin = model.constant_nu_energy((model.t0 / tf).min(1.0));
+    let nus: Vec<f64> = model
+        .durations()
+        .iter()
+        .map(|&tf| (model.t0 / tf).min(1.0))
+        .collect();
+    for (v, lin) in e.iter_mut().zip(model.constant_nu_energies(&nus)) {
         if lin < *v {
             *v = lin;
         }

@@ -21,7 +21,7 @@ use crate::energy;
 use crate::model::{Cell, DpGrid, OpId, OperationKind, Regeneration};
 use crate::trajectory::{self, Reference, TrajectoryError};
 use dp::{DpData, DpError, DpModel};
-use projected::{JointDrive, JointRow, PathSamples, SampleError};
+use projected::{JointDrive, JointRow, PathSamples, SampleError, SampleLayout};
 
 /// Energy functions of one motion operation on a common t_f grid.
 #[derive(Debug, Clone, PartialEq)]
@@ -198,17 +198,24 @@ pub fn project_rows(
     }
 }
 
-/// Path-projected samples of `reference` on `robot`: `n` uniform τ points, inverse dynamics
-/// (three RNEA passes) once per point.
+/// Path-projected samples of `reference` on `robot` for `steps` DP steps of `sub` sub-samples,
+/// split at the reference's breakpoints ([`Reference::breakpoints`], one-sided samples at
+/// each); inverse dynamics (three RNEA passes) once per sample.
 pub fn path_samples(
     robot: &RobotModel,
     reference: &Reference,
-    n: usize,
+    steps: usize,
+    sub: usize,
 ) -> Result<PathSamples, SampleError> {
     let mut w = RowScratch::new(robot);
+    let layout = SampleLayout {
+        steps,
+        sub,
+        breakpoints: reference.breakpoints(),
+    };
     PathSamples::from_fn(
         reference.t0,
-        n,
+        &layout,
         joint_drives(robot),
         robot.joint_bounds(),
         |tau, rows: &mut [JointRow]| -> Result<(), SampleError> {
@@ -243,12 +250,11 @@ impl OperationScaling {
         grid: DpGrid,
         regen: Regeneration,
     ) -> Result<OperationScaling, ScalingError> {
-        let sub = dp::DEFAULT_SUB;
-        let samples = path_samples(&robot, &reference, DpModel::samples_needed(&grid, sub))?;
-        let dp = DpModel::new(&samples, grid, regen, sub, dp::DEFAULT_FRAC_ROWS)?;
+        let samples = path_samples(&robot, &reference, grid.n_tau, dp::DEFAULT_SUB)?;
+        let dp = DpModel::new(&samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
         let fine = (1..=grid.refine)
             .filter_map(|j| grid.level(j))
-            .map(|g| DpModel::new(&samples, g, regen, sub, dp::DEFAULT_FRAC_ROWS))
+            .map(|g| DpModel::new(&samples, g, regen, dp::DEFAULT_FRAC_ROWS))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(OperationScaling {
             robot,
@@ -328,10 +334,8 @@ impl OperationScaling {
     pub fn curves_from(&self, durations: Vec<f64>, dynamic: Vec<f64>) -> EnergyCurves {
         let t0 = self.dp.t0;
         let (hold_start, hold_end) = self.holding_powers();
-        let linear: Vec<f64> = durations
-            .iter()
-            .map(|&tf| self.dp.constant_nu_energy((t0 / tf).min(1.0)))
-            .collect();
+        let nus: Vec<f64> = durations.iter().map(|&tf| (t0 / tf).min(1.0)).collect();
+        let linear = self.dp.constant_nu_energies(&nus);
         let e0 = self.dp.constant_nu_energy(1.0);
         let none = durations
             .iter()

@@ -2,9 +2,11 @@
 //!
 //! In: a time-optimal reference q0(τ) on `[0, T0]` and, per τ sample, the path-projected
 //! dynamics of paper eq. (5) — produced by a closure, so that the same code serves a real robot
-//! (reference + RNEA projection) and synthetic test joints. Out: [`PathSamples`], plain
-//! per-sample, per-joint coefficient rows on a uniform τ grid, plus each joint's motor constants
-//! and limits. With `ν = dτ/dt` and `u = d²τ/dt²` the joint torque and velocity are
+//! (reference + RNEA projection) and synthetic test joints — and a [`SampleLayout`]: the DP's
+//! τ steps and the reference's breakpoints. Out: [`PathSamples`], per-sample, per-joint
+//! coefficient rows on smooth [`Piece`]s (each DP step split at the breakpoints inside it,
+//! one-sided samples at both ends of every piece), plus each joint's motor constants and
+//! limits. With `ν = dτ/dt` and `u = d²τ/dt²` the joint torque and velocity are
 //!
 //! ```text
 //! T_i = a_i u + b_i ν² + c_i ν + d_i          (eq. 5; d = gravity + Coulomb)
@@ -91,15 +93,63 @@ impl std::fmt::Display for SampleError {
     }
 }
 
-/// Per-sample path-projected coefficients on the uniform grid `τ_s = s · T0 / (n - 1)`.
+/// Where the DP's stage costs split the path and how densely the coefficients are sampled.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SampleLayout {
+    /// DP steps N_τ, uniform in τ (Δ = T0/N_τ); every step boundary ends a piece.
+    pub steps: usize,
+    /// Sub-samples per step: no sample interval of a piece is longer than Δ/sub.
+    pub sub: usize,
+    /// τ values where the coefficients are not smooth ([`crate::trajectory::Reference::breakpoints`]);
+    /// values outside `(0, T0)` and repeats (to 1e-12·T0) are ignored.
+    pub breakpoints: Vec<f64>,
+}
+
+impl SampleLayout {
+    /// `steps` steps of `sub` sub-samples, no breakpoint (a reference smooth everywhere).
+    pub fn uniform(steps: usize, sub: usize) -> SampleLayout {
+        SampleLayout {
+            steps,
+            sub,
+            breakpoints: Vec::new(),
+        }
+    }
+}
+
+/// One smooth piece of the reference: inside one DP step, between two consecutive step
+/// boundaries or breakpoints, sampled at `cells + 1` points uniform in τ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    /// The DP step it lies in.
+    pub step: usize,
+    /// Start, s.
+    pub lo: f64,
+    /// End, s.
+    pub hi: f64,
+    /// Index of its first sample; its samples are `first..=first + cells`.
+    pub first: usize,
+    /// Sample intervals (≥ 1).
+    pub cells: usize,
+}
+
+/// Path-projected coefficients sampled piecewise: every DP step is split at the breakpoints
+/// inside it into smooth [`Piece`]s, each sampled uniformly with its own end samples. At a
+/// breakpoint the two pieces' end samples are its one-sided limits (taken `1e-9·T0` inside
+/// each piece), so no interpolation between samples crosses a breakpoint.
 #[derive(Debug, Clone)]
 pub struct PathSamples {
     /// Duration of the time-optimal reference, s.
     pub t0: f64,
     /// Number of joints.
     pub dof: usize,
-    /// Number of samples (≥ 2), including both ends.
-    pub n: usize,
+    /// DP steps N_τ.
+    pub steps: usize,
+    /// The pieces, increasing in τ, covering `[0, T0]`.
+    pub pieces: Vec<Piece>,
+    /// First piece of each step; `N_τ + 1` entries, the last `pieces.len()`.
+    pub step_start: Vec<usize>,
+    /// τ each sample was evaluated at, s (one-sided samples lie just inside their piece).
+    pub tau: Vec<f64>,
     /// Rows, sample-major: `rows[s * dof + i]` is joint i at sample s.
     pub rows: Vec<JointRow>,
     /// Motor constants per joint.
@@ -108,11 +158,57 @@ pub struct PathSamples {
     pub bounds: Vec<JointBounds>,
 }
 
+/// How far inside its piece a one-sided sample is taken, relative to T0 (at most a quarter of
+/// the piece).
+const SIDE: f64 = 1e-9;
+
+/// The pieces of `layout` on `[0, t0]`: per step, its boundaries and the breakpoints inside it,
+/// each end flagged when it is a breakpoint (one-sided sample).
+fn piece_ends(t0: f64, layout: &SampleLayout) -> Vec<(usize, (f64, bool), (f64, bool))> {
+    let steps = layout.steps;
+    let delta = t0 / steps as f64;
+    let tol = 1e-12 * t0;
+    let node = |k: usize| t0 * k as f64 / steps as f64;
+    let mut flagged = vec![false; steps + 1];
+    let mut inner: Vec<f64> = Vec::new();
+    for &b in &layout.breakpoints {
+        if !(b.is_finite() && b > tol && b < t0 - tol) {
+            continue;
+        }
+        let k = ((b / delta).round() as usize).min(steps);
+        if (b - node(k)).abs() <= tol {
+            flagged[k] = true;
+        } else {
+            inner.push(b);
+        }
+    }
+    inner.sort_by(f64::total_cmp);
+    inner.dedup_by(|a, b| (*a - *b).abs() <= tol);
+    let mut out = Vec::with_capacity(steps + inner.len());
+    let mut next = 0;
+    for k in 0..steps {
+        let (lo, hi) = (node(k), node(k + 1));
+        let mut from = (lo, flagged[k]);
+        while let Some(&b) = inner.get(next)
+            && b < hi - tol
+        {
+            next += 1;
+            if b > from.0 + tol {
+                out.push((k, from, (b, true)));
+                from = (b, true);
+            }
+        }
+        out.push((k, from, (hi, flagged[k + 1])));
+    }
+    out
+}
+
 impl PathSamples {
-    /// Samples `n` (≥ 2) points uniformly on `[0, t0]`; `row(tau, rows)` fills one row per joint.
+    /// Samples `[0, t0]` piecewise by `layout` (`steps` ≥ 1, `sub` ≥ 1); `row(tau, rows)` fills
+    /// one row per joint.
     pub fn from_fn<E>(
         t0: f64,
-        n: usize,
+        layout: &SampleLayout,
         drives: Vec<JointDrive>,
         bounds: Vec<JointBounds>,
         mut row: impl FnMut(f64, &mut [JointRow]) -> Result<(), E>,
@@ -131,10 +227,43 @@ impl PathSamples {
             }
             .into());
         }
-        let n = n.max(2);
-        let mut rows = vec![JointRow::default(); n * dof];
-        for (s, chunk) in rows.chunks_mut(dof).enumerate() {
-            let tau = t0 * s as f64 / (n - 1) as f64;
+        let layout = SampleLayout {
+            steps: layout.steps.max(1),
+            sub: layout.sub.max(1),
+            breakpoints: layout.breakpoints.clone(),
+        };
+        let cell = t0 / (layout.steps * layout.sub) as f64;
+        let mut pieces = Vec::new();
+        let mut step_start = Vec::with_capacity(layout.steps + 1);
+        let mut taus = Vec::new();
+        for (step, (lo, lo_break), (hi, hi_break)) in piece_ends(t0, &layout) {
+            if step_start.len() <= step {
+                step_start.push(pieces.len());
+            }
+            let len = hi - lo;
+            let cells = ((len / cell - 1e-9).ceil() as usize).max(1);
+            let eps = (SIDE * t0).min(0.25 * len);
+            pieces.push(Piece {
+                step,
+                lo,
+                hi,
+                first: taus.len(),
+                cells,
+            });
+            for c in 0..=cells {
+                let tau = match c {
+                    0 if lo_break => lo + eps,
+                    0 => lo,
+                    _ if c == cells && hi_break => hi - eps,
+                    _ if c == cells => hi,
+                    _ => lo + len * c as f64 / cells as f64,
+                };
+                taus.push(tau);
+            }
+        }
+        step_start.push(pieces.len());
+        let mut rows = vec![JointRow::default(); taus.len() * dof];
+        for (&tau, chunk) in taus.iter().zip(rows.chunks_mut(dof)) {
             row(tau, chunk)?;
             for (i, r) in chunk.iter().enumerate() {
                 let ok = [r.a, r.b, r.c, r.d, r.dq, r.ddq]
@@ -148,11 +277,19 @@ impl PathSamples {
         Ok(PathSamples {
             t0,
             dof,
-            n,
+            steps: layout.steps,
+            pieces,
+            step_start,
+            tau: taus,
             rows,
             drives,
             bounds,
         })
+    }
+
+    /// Number of samples.
+    pub fn n(&self) -> usize {
+        self.tau.len()
     }
 
     /// The rows of sample `s`.
@@ -160,12 +297,28 @@ impl PathSamples {
         &self.rows[s * self.dof..(s + 1) * self.dof]
     }
 
+    /// The pieces of step `k`.
+    pub fn step_pieces(&self, k: usize) -> &[Piece] {
+        match (self.step_start.get(k), self.step_start.get(k + 1)) {
+            (Some(&a), Some(&b)) => &self.pieces[a..b],
+            _ => &[],
+        }
+    }
+
+    /// The sample at step boundary `k` (0..=N_τ): the first of step k, the last one for N_τ.
+    pub fn node_sample(&self, k: usize) -> usize {
+        match self.step_pieces(k).first() {
+            Some(p) => p.first,
+            None => self.n().saturating_sub(1),
+        }
+    }
+
     /// Limits widened to what the reference itself uses at ν = 1, u = 0: the reference is
     /// time-optimal by definition (an imported CSV or a spline between TOPP-RA grid points may
     /// exceed a limit by a hair), and the DP must at least be able to follow it.
     pub fn effective_bounds(&self) -> Vec<JointBounds> {
         let mut out = self.bounds.clone();
-        for s in 0..self.n {
+        for s in 0..self.n() {
             for (i, r) in self.sample(s).iter().enumerate() {
                 let b = &mut out[i];
                 let widen = |lim: &mut f64, v: f64| {
