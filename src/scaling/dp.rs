@@ -198,6 +198,7 @@ impl<const L: usize> Lanes<L> {
     /// the fraction `phi` of the step: `2φΔ / (ν_k + √((1 − φ) ν_k² + φ ν_k+1²))`, the root
     /// without cancellation (ν² at φ is `ν_k² + 2uφΔ`, a convex combination of the ends' ν²).
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops: one index into several arrays
     fn time_at(&self, phi: f64, delta: f64) -> [f64; L] {
         let mut t = [0.0; L];
         for i in 0..L {
@@ -228,10 +229,20 @@ struct Span {
 }
 
 impl Span {
-    /// Nodes for a piece spanning `len` of its step: NQ for a whole step, down to 2 for short
-    /// pieces (between close breakpoints the integrand is nearly a low-degree polynomial).
+    /// Gauss–Legendre nodes for a piece spanning the fraction `len` of its step in τ. In time
+    /// it spans at most √len of the step (reached when ν = 0 at one of its ends): 2 nodes
+    /// where that is at most 1/4, 3 where at most 1/2, 4 (a whole step's) beyond. Within a
+    /// sample interval the integrand is a polynomial in t (degree 6 under `full`, 8 per joint
+    /// under `none`; 4 nodes are exact to degree 7), clipped at 0 under `bus` and `none`; short
+    /// pieces make its high-order terms small.
     fn nodes(len: f64) -> u8 {
-        (NQ as f64 * len).ceil().clamp(2.0, NQ as f64) as u8
+        if len <= 1.0 / 16.0 {
+            2
+        } else if len <= 0.25 {
+            3
+        } else {
+            4
+        }
     }
 }
 
@@ -850,6 +861,7 @@ impl DpModel {
     /// between the times τ(t) reaches the piece's ends. `power(cell, w, ν, u)` is the power with
     /// the coefficients of sample interval `cell` at fraction `w` of it.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops: one index into several arrays
     fn integrate<const L: usize>(
         &self,
         k: usize,
@@ -885,6 +897,7 @@ impl DpModel {
     /// The Gauss–Legendre sums `Σ w_q power(t_q)` of one span for every lane, the span starting
     /// at `t_lo` and `len` long.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops: one index into several arrays
     fn span_sum<const N: usize, const L: usize>(
         &self,
         sp: &Span,

@@ -162,9 +162,16 @@ pub struct PathSamples {
 /// the piece).
 const SIDE: f64 = 1e-9;
 
-/// The pieces of `layout` on `[0, t0]`: per step, its boundaries and the breakpoints inside it,
-/// each end flagged when it is a breakpoint (one-sided sample).
-fn piece_ends(t0: f64, layout: &SampleLayout) -> Vec<(usize, (f64, bool), (f64, bool))> {
+/// One end of a piece: its τ, and whether it is a breakpoint (sampled one-sidedly).
+#[derive(Debug, Clone, Copy)]
+struct End {
+    tau: f64,
+    is_break: bool,
+}
+
+/// The pieces of `layout` on `[0, t0]` as (step, start, end): per step, its boundaries and the
+/// breakpoints inside it.
+fn piece_ends(t0: f64, layout: &SampleLayout) -> Vec<(usize, End, End)> {
     let steps = layout.steps;
     let delta = t0 / steps as f64;
     let tol = 1e-12 * t0;
@@ -187,18 +194,29 @@ fn piece_ends(t0: f64, layout: &SampleLayout) -> Vec<(usize, (f64, bool), (f64, 
     let mut out = Vec::with_capacity(steps + inner.len());
     let mut next = 0;
     for k in 0..steps {
-        let (lo, hi) = (node(k), node(k + 1));
-        let mut from = (lo, flagged[k]);
+        let hi = node(k + 1);
+        let mut from = End {
+            tau: node(k),
+            is_break: flagged[k],
+        };
         while let Some(&b) = inner.get(next)
             && b < hi - tol
         {
             next += 1;
-            if b > from.0 + tol {
-                out.push((k, from, (b, true)));
-                from = (b, true);
+            if b > from.tau + tol {
+                let to = End {
+                    tau: b,
+                    is_break: true,
+                };
+                out.push((k, from, to));
+                from = to;
             }
         }
-        out.push((k, from, (hi, flagged[k + 1])));
+        let to = End {
+            tau: hi,
+            is_break: flagged[k + 1],
+        };
+        out.push((k, from, to));
     }
     out
 }
@@ -236,7 +254,8 @@ impl PathSamples {
         let mut pieces = Vec::new();
         let mut step_start = Vec::with_capacity(layout.steps + 1);
         let mut taus = Vec::new();
-        for (step, (lo, lo_break), (hi, hi_break)) in piece_ends(t0, &layout) {
+        for (step, from, to) in piece_ends(t0, &layout) {
+            let (lo, hi) = (from.tau, to.tau);
             if step_start.len() <= step {
                 step_start.push(pieces.len());
             }
@@ -252,9 +271,9 @@ impl PathSamples {
             });
             for c in 0..=cells {
                 let tau = match c {
-                    0 if lo_break => lo + eps,
+                    0 if from.is_break => lo + eps,
                     0 => lo,
-                    _ if c == cells && hi_break => hi - eps,
+                    _ if c == cells && to.is_break => hi - eps,
                     _ if c == cells => hi,
                     _ => lo + len * c as f64 / cells as f64,
                 };
