@@ -1,8 +1,7 @@
 //! The forward dynamic program of paper section II (eq. 15–16) on a (t, ν) grid.
 //!
 //! In: [`PathSamples`] (path-projected coefficients on the smooth pieces of every τ step), a
-//! [`DpGrid`] and a
-//! [`Regeneration`] model. Out: the least energy `E*(t_f)` for every `t_f` on the grid
+//! [`DpGrid`] and a [`Regeneration`] model. Out: the least energy `E*(t_f)` for every `t_f` on the grid
 //! `T0 + i·dt`, `i = 0..N_t`, `dt = (stretch − 1)·T0 / (N_t − 1)`, from one forward run
 //! ([`forward`]), and the optimal ν profile at any `t_f` in range ([`trace_nu`]). One model is
 //! one run; the refinement runs near T0 ([`DpGrid::refine`]) are further models on the same
@@ -26,12 +25,13 @@
 //!   grid point and ν_1 the start ν_0 = 2Δ/t_1 − ν_1 is solved for, not interpolated. ν_N = 0
 //!   is on the grid, so stopping at the end needs no special case.
 //! - Energy per step (eq. 8 over one step): the breakpoints of the reference inside the step
-//!   (TOPP-RA grid, spline knots, joint reversals) split it into smooth pieces; the time at which
-//!   the exact τ(t) of constant u reaches each piece's end has a closed form, and each piece is
-//!   integrated by Gauss–Legendre in time (2 to 4 nodes by its length), with the coefficients
-//!   interpolated linearly between the piece's own samples (never across a breakpoint). There is
-//!   no 1/ν singularity in time, so ν = 0 at either end of a step is fine; only
-//!   ν_k = ν_k+1 = 0 (an infinite stop) is excluded.
+//!   (TOPP-RA grid, spline knots, joint reversals, CSV samples) split it into smooth pieces; the
+//!   time at which the exact τ(t) of constant u reaches each piece's end has a closed form, and
+//!   each piece is integrated by Gauss–Legendre in time (2 to 4 nodes by its length), with the
+//!   coefficients interpolated linearly between the piece's own samples (never across a
+//!   breakpoint). There is no 1/ν singularity in time, so ν = 0 at either end of a step is fine;
+//!   only ν_k = ν_k+1 = 0 (an infinite stop) is excluded. The costs of a step's transitions into
+//!   one ν row are evaluated together, 8 at a time, so the quadrature vectorises.
 //! - ν ≤ 1 by the grid; joint velocity, acceleration and torque limits are enforced at both ends
 //!   of every transition with that transition's u.
 
@@ -713,11 +713,14 @@ impl DpModel {
         if frac_rows == 0 || frac_rows > 64 {
             return Err(DpError::BadGrid("fractional rows per gap must be 1..=64"));
         }
-        if samples.steps != grid.n_tau || samples.step_start.len() != grid.n_tau + 1 {
+        if samples.steps != grid.n_tau {
             return Err(DpError::SampleCount {
                 expected: grid.n_tau,
                 found: samples.steps,
             });
+        }
+        if !samples.is_consistent() {
+            return Err(DpError::BadGrid("path samples are inconsistent"));
         }
         let dof = samples.dof;
         let t0 = samples.t0;
@@ -946,10 +949,19 @@ impl DpModel {
         if k >= self.grid.n_tau {
             return None;
         }
+        self.transition_to(k, nu0, nu1, self.u_interval_at(k + 1, nu1))
+    }
+
+    /// [`transition`](Self::transition) with the admissible u at node k + 1 (`end`) at hand.
+    fn transition_to(&self, k: usize, nu0: f64, nu1: f64, end: (f64, f64)) -> Option<Geometry> {
         let g = Geometry::new(self.delta, nu0, nu1)?;
-        let i0 = u_interval(self.rows_at_node(k), &self.bounds, nu0);
-        let i1 = u_interval(self.rows_at_node(k + 1), &self.bounds, nu1);
-        (admits(i0, g.u) && admits(i1, g.u)).then_some(g)
+        let start = self.u_interval_at(k, nu0);
+        (admits(start, g.u) && admits(end, g.u)).then_some(g)
+    }
+
+    /// The admissible u at node k (0..=N_τ) with velocity ν, from every joint's limits.
+    fn u_interval_at(&self, k: usize, nu: f64) -> (f64, f64) {
+        u_interval(self.rows_at_node(k), &self.bounds, nu)
     }
 
     /// Energy of the whole path at constant ν (linear time scaling to duration T0/ν), J;
@@ -1050,11 +1062,12 @@ fn first_step(model: &DpModel, data: &mut DpData) {
     let delta = model.delta;
     for (l, &v1) in model.nu.iter().enumerate() {
         data.batch.clear();
+        let end = model.u_interval_at(1, v1);
         for i in 0..nt {
             let t1 = delta + i as f64 * model.dt;
             let v0 = 2.0 * delta / t1 - v1; // eq. (13): h = 2Δ/(ν_0 + ν_1)
             if (-1e-12..=1.0 + 1e-12).contains(&v0)
-                && let Some(g) = model.transition(0, v0.clamp(0.0, 1.0), v1)
+                && let Some(g) = model.transition_to(0, v0.clamp(0.0, 1.0), v1, end)
             {
                 data.batch.push((i as u32, g));
             }

@@ -306,6 +306,24 @@ impl PathSamples {
         })
     }
 
+    /// Whether pieces, step starts, rows and joint data fit together, as
+    /// [`from_fn`](Self::from_fn) builds them (the fields are public).
+    pub fn is_consistent(&self) -> bool {
+        let n = self.n();
+        let pieces_ok = self
+            .pieces
+            .iter()
+            .all(|p| p.cells >= 1 && p.first + p.cells < n && p.hi > p.lo && p.step < self.steps);
+        self.rows.len() == n * self.dof
+            && self.drives.len() == self.dof
+            && self.bounds.len() == self.dof
+            && self.step_start.len() == self.steps + 1
+            && self.step_start.first() == Some(&0)
+            && self.step_start.last() == Some(&self.pieces.len())
+            && self.step_start.windows(2).all(|w| w[0] < w[1])
+            && pieces_ok
+    }
+
     /// Number of samples.
     pub fn n(&self) -> usize {
         self.tau.len()
