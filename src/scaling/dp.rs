@@ -174,7 +174,7 @@ struct Lanes<const L: usize> {
 }
 
 impl<const L: usize> Lanes<L> {
-    /// `pairs` must not be empty; only its first `L` are taken.
+    /// The first `L` pairs of `pairs` (an empty slice gives lanes at ν ≡ 1).
     fn new(pairs: &[Geometry]) -> Lanes<L> {
         let first = pairs.first().copied().unwrap_or(Geometry {
             h: 1.0,
@@ -313,9 +313,10 @@ pub struct DpData {
     /// Reach edges of the grid rows of every kept layer (`N_ν` per layer).
     layer_edges: Vec<Edge>,
     kept: bool,
-    /// The transitions of one target row whose costs are evaluated together: their index
-    /// (source or lateness), pair and cost (capacity for the largest batch, so no allocation).
-    batch: Vec<(u32, Geometry)>,
+    /// The transitions into one target row whose costs are evaluated together: their index
+    /// (source, or lateness point in the first step), pair and cost. Capacity for the largest
+    /// batch, so filling them allocates nothing.
+    batch_idx: Vec<u32>,
     batch_geo: Vec<Geometry>,
     batch_cost: Vec<f64>,
 }
@@ -455,18 +456,28 @@ impl DpData {
             layers: Vec::new(),
             layer_edges: Vec::new(),
             kept: false,
-            batch: Vec::with_capacity(m),
+            batch_idx: Vec::with_capacity(m),
             batch_geo: Vec::with_capacity(m),
             batch_cost: Vec::with_capacity(m),
         }
     }
 
+    /// Empties the batch.
+    fn clear_batch(&mut self) {
+        self.batch_idx.clear();
+        self.batch_geo.clear();
+    }
+
+    /// Adds transition `idx` with pair `g` to the batch.
+    fn push_batch(&mut self, idx: usize, g: Geometry) {
+        self.batch_idx.push(idx as u32);
+        self.batch_geo.push(g);
+    }
+
     /// Evaluates the costs of step k of the batched transitions into `batch_cost`.
     fn run_batch(&mut self, model: &DpModel, k: usize) {
-        self.batch_geo.clear();
-        self.batch_geo.extend(self.batch.iter().map(|b| b.1));
         self.batch_cost.clear();
-        self.batch_cost.resize(self.batch.len(), 0.0);
+        self.batch_cost.resize(self.batch_geo.len(), 0.0);
         model.costs(k, &self.batch_geo, &mut self.batch_cost);
     }
 }
@@ -1061,7 +1072,7 @@ fn first_step(model: &DpModel, data: &mut DpData) {
     let nt = model.grid.n_t;
     let delta = model.delta;
     for (l, &v1) in model.nu.iter().enumerate() {
-        data.batch.clear();
+        data.clear_batch();
         let end = model.u_interval_at(1, v1);
         for i in 0..nt {
             let t1 = delta + i as f64 * model.dt;
@@ -1069,13 +1080,13 @@ fn first_step(model: &DpModel, data: &mut DpData) {
             if (-1e-12..=1.0 + 1e-12).contains(&v0)
                 && let Some(g) = model.transition_to(0, v0.clamp(0.0, 1.0), v1, end)
             {
-                data.batch.push((i as u32, g));
+                data.push_batch(i, g);
             }
         }
         data.run_batch(model, 0);
         let row = &mut data.next[l * nt..(l + 1) * nt];
         row.fill(BIG);
-        for (&(i, _), &e) in data.batch.iter().zip(&data.batch_cost) {
+        for (&i, &e) in data.batch_idx.iter().zip(&data.batch_cost) {
             row[i as usize] = e as Cost;
         }
         // Reach edge: the least t_1 is 2Δ/(1 + ν_1), with ν_0 = 1.
@@ -1104,7 +1115,7 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         || data.lo.len() != n_rows
         || data.edge.len() != n_rows
         || data.grid_edge.len() != n_nu
-        || data.batch.capacity() < model.batch_size()
+        || data.batch_idx.capacity() < model.batch_size()
     {
         *data = DpData::new(model);
     }
@@ -1122,7 +1133,6 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         data.layer_edges.extend_from_slice(&data.grid_edge);
     }
 
-    let fr = model.frac_rows;
     for k in 1..n_tau {
         expand(
             model,
@@ -1134,46 +1144,7 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         );
         data.next.fill(BIG);
         for l in 0..n_nu {
-            // The feasible transitions into row l, their costs evaluated together: once per
-            // (k, ν_k, ν_k+1), eq. (16).
-            data.batch.clear();
-            for (i, &(r, p)) in model.sources[l].iter().enumerate() {
-                if data.lo[r] + p.shift < nt && model.feasible(k, r, l * fr, p.geo.u) {
-                    data.batch.push((i as u32, p.geo));
-                }
-            }
-            data.run_batch(model, k);
-            let dst = &mut data.next[l * nt..(l + 1) * nt];
-            let mut cand = Edge::NONE;
-            for (&(i, _), &v) in data.batch.iter().zip(&data.batch_cost) {
-                let (r, p) = model.sources[l][i as usize];
-                let lo = data.lo[r];
-                let src = &data.prev[r * nt..(r + 1) * nt];
-                relax(dst, src, lo, p.shift, p.frac as Cost, v as Cost);
-                // Reach edge: grid point lo + shift reads lateness lo − frac, between the
-                // source's edge and its first grid point (relax starts one later).
-                let e = data.edge[r];
-                let back = lo as f64 - p.frac;
-                if p.frac > 0.0 && back >= e.pos - 1e-9 {
-                    let x = eval_row(|i| src[i] as f64, nt, &e, back);
-                    if x < UNREACHABLE64 {
-                        let y = (v + x) as Cost;
-                        let d = &mut dst[lo + p.shift];
-                        if y < *d {
-                            *d = y;
-                        }
-                    }
-                }
-                // The exact least lateness of the target row and its value.
-                let pos = e.pos + p.shift as f64 + p.frac;
-                let val = v + e.val;
-                if e.val < UNREACHABLE64
-                    && (pos < cand.pos - 1e-9 || (pos <= cand.pos + 1e-9 && val < cand.val))
-                {
-                    cand = Edge { lo: 0, pos, val };
-                }
-            }
-            data.grid_edge[l] = Edge::finish(dst, cand);
+            step_row(model, data, k, l);
         }
         if keep {
             data.layers.extend_from_slice(&data.next);
@@ -1191,6 +1162,51 @@ pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
         }
     }
     out
+}
+
+/// Row l (grid ν row) of J_k+1 from J_k, eq. (16): the costs of the feasible transitions into
+/// it evaluated together, once per (k, ν_k, ν_k+1); one fused [`relax`] per source; the reach
+/// edge's grid point and the row's exact least lateness.
+fn step_row(model: &DpModel, data: &mut DpData, k: usize, l: usize) {
+    let nt = model.grid.n_t;
+    data.clear_batch();
+    for (i, &(r, p)) in model.sources[l].iter().enumerate() {
+        if data.lo[r] + p.shift < nt && model.feasible(k, r, l * model.frac_rows, p.geo.u) {
+            data.push_batch(i, p.geo);
+        }
+    }
+    data.run_batch(model, k);
+    let dst = &mut data.next[l * nt..(l + 1) * nt];
+    let mut cand = Edge::NONE;
+    for (&i, &v) in data.batch_idx.iter().zip(&data.batch_cost) {
+        let (r, p) = model.sources[l][i as usize];
+        let lo = data.lo[r];
+        let src = &data.prev[r * nt..(r + 1) * nt];
+        relax(dst, src, lo, p.shift, p.frac as Cost, v as Cost);
+        // Reach edge: grid point lo + shift reads lateness lo − frac, between the source's
+        // edge and its first grid point (relax starts one later).
+        let e = data.edge[r];
+        let back = lo as f64 - p.frac;
+        if p.frac > 0.0 && back >= e.pos - 1e-9 {
+            let x = eval_row(|i| src[i] as f64, nt, &e, back);
+            if x < UNREACHABLE64 {
+                let y = (v + x) as Cost;
+                let d = &mut dst[lo + p.shift];
+                if y < *d {
+                    *d = y;
+                }
+            }
+        }
+        // The exact least lateness of the target row and its value.
+        let pos = e.pos + p.shift as f64 + p.frac;
+        let val = v + e.val;
+        if e.val < UNREACHABLE64
+            && (pos < cand.pos - 1e-9 || (pos <= cand.pos + 1e-9 && val < cand.val))
+        {
+            cand = Edge { lo: 0, pos, val };
+        }
+    }
+    data.grid_edge[l] = Edge::finish(dst, cand);
 }
 
 /// `dst[n + shift] = min(dst[n + shift], v + J(n − frac))` for every reachable n: the fused
