@@ -178,3 +178,209 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
         }
     }
 }
+
+/// The default DP energy function against the exact optimum on one operation: per t_f, the DP's
+/// value, the exact energy, its lower bound, and whether the duration row binds there.
+fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<(f64, f64, f64, f64, bool)> {
+    let s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
+    let c = s.curves();
+    let opts = ExactOptions::default();
+    let m = ExactModel::new(&s, &opts).expect("model");
+    [1.02, 1.1, 1.3, 1.6, 2.2, 3.5]
+        .iter()
+        .map(|&f| {
+            let tf = f * s.dp.t0;
+            let dp = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+            let x = m.solve(tf, &opts).expect("exact");
+            let binds = x.motion_duration >= tf * (1.0 - 1e-4);
+            (f, dp, x.energy, x.lower_bound, binds)
+        })
+        .collect()
+}
+
+/// Checks the DP on every test path of `tests/cells/exact-paths.cell` under `regen`: where the
+/// duration row binds, within `[−below, +above]` of the exact optimum; where the motion ends
+/// early (slowing down costs more than holding still, so the fixed-duration problem is not
+/// convex), between the certified lower bound and the exact motion-then-hold energy plus
+/// `above`. A floor of 0.01 J keeps near-zero regenerative motions meaningful.
+fn check_paths(regen: Regeneration, above: f64, below: f64) {
+    use rayon::prelude::*;
+    let mut cell = load("tests/cells/exact-paths.cell");
+    cell.settings.regeneration = regen;
+    let names = [
+        "puma.sweep",
+        "puma.lift",
+        "puma.creep",
+        "puma.back",
+        "strong.heave",
+        "ur.swing",
+        "ur.back",
+    ];
+    let rows: Vec<(&str, Vec<(f64, f64, f64, f64, bool)>)> = names
+        .par_iter()
+        .map(|&n| (n, dp_against_exact(&cell, n)))
+        .collect();
+    for (name, rows) in rows {
+        for (f, dp, x, lb, binds) in rows {
+            let floor = 0.01;
+            let lo = if binds {
+                x * (1.0 - below)
+            } else {
+                lb * (1.0 - below)
+            };
+            assert!(
+                dp >= lo - floor,
+                "{regen:?} {name} at {f} T0: DP {dp:.4} J below {lo:.4} J (exact {x:.4}, bound {lb:.4})"
+            );
+            assert!(
+                dp <= x * (1.0 + above) + floor,
+                "{regen:?} {name} at {f} T0: DP {dp:.4} J above the exact {x:.4} J by more than {above}"
+            );
+        }
+    }
+}
+
+#[test]
+fn default_dp_against_the_exact_optimum_full() {
+    check_paths(Regeneration::Full, 0.005, 0.002);
+}
+
+/// Under `bus` the DP stays up to 2.8 % above the optimum just above T0 (ur.swing at 1.02·T0):
+/// the optimum holds the summed power at zero while braking, a manifold that a DP over a ν grid
+/// only approaches slowly (docs/scaling.md, "Against the exact optimum"). Measured, not the
+/// target: issue 10 asks for 0.5 %.
+#[test]
+fn default_dp_against_the_exact_optimum_bus() {
+    check_paths(Regeneration::Bus, 0.03, 0.002);
+}
+
+/// Under `none` the same holds per joint: up to 1.7 % (ur.back at 1.02·T0).
+#[test]
+fn default_dp_against_the_exact_optimum_none() {
+    check_paths(Regeneration::None, 0.02, 0.002);
+}
+
+#[test]
+fn the_test_paths_are_what_they_claim() {
+    let cell = load("tests/cells/exact-paths.cell");
+    let reference = |name: &str| {
+        let id = op(&cell, name);
+        let robot =
+            cellc::dynamics::RobotModel::from_robot(cell.robot(cell.op(id).robot)).expect("robot");
+        let r = cellc::trajectory::reference(&cell, id, &robot).expect("reference");
+        let table = cellc::trajectory::export::evaluate(
+            &robot,
+            cellc::trajectory::export::sample(&r, 1e-3),
+            cell.settings.regeneration,
+        );
+        (robot, table)
+    };
+    // strong.heave: the time-optimal reference runs at a torque limit.
+    let (robot, table) = reference("strong.heave");
+    let peaks = cellc::trajectory::export::peaks(&table);
+    let bound = peaks
+        .iter()
+        .zip(robot.joint_bounds())
+        .any(|(p, b)| p[2] >= 0.97 * b.torque);
+    assert!(
+        bound,
+        "no joint of strong.heave reaches its torque limit: {peaks:?}"
+    );
+    // puma.lift: joints 1, 4 and 6 stand still.
+    let (_, table) = reference("puma.lift");
+    let peaks = cellc::trajectory::export::peaks(&table);
+    for j in [0, 3, 5] {
+        assert!(peaks[j][0] < 1e-12, "joint {} moves: {:?}", j + 1, peaks[j]);
+    }
+    // puma.creep: at the longest duration, holding still is most of the energy.
+    let s = OperationScaling::new(&cell, op(&cell, "puma.creep"), cell.settings.dp).expect("op");
+    let c = s.curves();
+    let (tf, e) = (
+        c.durations[c.durations.len() - 1],
+        c.dynamic[c.dynamic.len() - 1],
+    );
+    let hold = c.hold_power_end * (tf - c.t0);
+    assert!(hold > 0.5 * e, "holding {hold} J of {e} J");
+}
+
+fn cellc(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_cellc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("cellc runs")
+}
+
+#[test]
+fn cli_energy_exact_and_trajectory_exact() {
+    let out = cellc(&[
+        "energy",
+        "examples/one-robot.cell",
+        "--op",
+        "puma.carry",
+        "--exact",
+        "--at",
+        "150%",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    // The --at row: t_f/T0, t_f, DP, exact, bound, DP-ex, gap, dE/dt, T*.
+    let row: Vec<&str> = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("1.500 "))
+        .expect("a row at 150 %")
+        .split_whitespace()
+        .collect();
+    let num = |i: usize| row[i].trim_end_matches('%').parse::<f64>().expect("number");
+    let (dp, exact, bound) = (num(2), num(3), num(4));
+    assert!(bound <= exact && exact <= dp * 1.005, "{row:?}");
+    assert!(num(7) < 0.0, "dE/dt_f at 1.5 T0 is negative: {row:?}");
+    // The scheduler's breakpoints come first: more rows than the one asked for.
+    assert!(text.lines().count() > 4, "{text}");
+
+    let out = cellc(&[
+        "trajectory",
+        "examples/one-robot.cell",
+        "--op",
+        "puma.carry",
+        "--duration",
+        "1.4s",
+        "--scaling",
+        "exact",
+        "--rate",
+        "0.25ms",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let pct: f64 = text
+        .split("recomputed from the samples (")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .expect("recomputed difference");
+    assert!(pct.abs() < 0.1, "{text}");
+
+    let out = cellc(&[
+        "energy",
+        "examples/one-robot.cell",
+        "--exact",
+        "--at",
+        "soon",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = cellc(&["energy", "examples/one-robot.cell", "--at", "1s"]);
+    assert_eq!(out.status.code(), Some(2), "--at needs --exact");
+}

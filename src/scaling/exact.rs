@@ -482,7 +482,12 @@ impl ExactModel {
         let mut solves = 0;
         let mut mm = 0;
         while solves < 4 * opts.max_iterations.max(1) {
-            let out = self.solve_model(limit, Side::Upper(&bar), &active)?;
+            let out = match self.solve_model(limit, Side::Upper(&bar), &active) {
+                Ok(out) => out,
+                // A later solve that stalls keeps the best feasible profile found.
+                Err(ExactError::Solver { .. }) if best.is_some() => break,
+                Err(e) => return Err(e),
+            };
             solves += 1;
             let beta = out.x[..n].to_vec();
             let broken = self.broken_limits(&beta, &active, 1.0);
@@ -899,17 +904,42 @@ impl ExactModel {
         }
         let a = CscMatrix::new_from_triplets(row, p.n, ii, jj, vv);
         let zero = CscMatrix::new(p.n, p.n, vec![0; p.n + 1], Vec::new(), Vec::new());
-        let settings = DefaultSettings {
-            verbose: false,
-            ..DefaultSettings::default()
+        // A second try with stronger regularisation and a looser gap when the first stalls
+        // (a few near-degenerate instances just above T0, where many rows bind).
+        let mut solver = None;
+        for attempt in 0..2 {
+            let settings = DefaultSettings {
+                verbose: false,
+                max_iter: if attempt == 0 { 200 } else { 400 },
+                static_regularization_constant: if attempt == 0 { 1e-8 } else { 1e-6 },
+                tol_gap_abs: if attempt == 0 { 1e-8 } else { 1e-6 },
+                tol_gap_rel: if attempt == 0 { 1e-8 } else { 1e-6 },
+                tol_feas: if attempt == 0 { 1e-8 } else { 1e-7 },
+                ..DefaultSettings::default()
+            };
+            let mut s =
+                DefaultSolver::new(&zero, &p.q, &a, &rhs, &cones, settings).map_err(|e| {
+                    ExactError::Solver {
+                        status: format!("{e:?}"),
+                    }
+                })?;
+            s.solve();
+            let stalled = matches!(
+                s.solution.status,
+                SolverStatus::NumericalError
+                    | SolverStatus::InsufficientProgress
+                    | SolverStatus::MaxIterations
+            );
+            solver = Some(s);
+            if !stalled {
+                break;
+            }
+        }
+        let Some(solver) = solver else {
+            return Err(ExactError::Solver {
+                status: "not run".into(),
+            });
         };
-        let mut solver =
-            DefaultSolver::new(&zero, &p.q, &a, &rhs, &cones, settings).map_err(|e| {
-                ExactError::Solver {
-                    status: format!("{e:?}"),
-                }
-            })?;
-        solver.solve();
         let sol = &solver.solution;
 
         match sol.status {
