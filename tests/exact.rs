@@ -179,9 +179,12 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
     }
 }
 
-/// The default DP energy function against the exact optimum on one operation: per t_f, the DP's
-/// value, the exact energy, its lower bound, and whether the duration row binds there.
-fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<(f64, f64, f64, f64, bool)> {
+/// One duration of [`dp_against_exact`]: t_f/T0, the DP's value, the exact energy, its lower
+/// bound, and whether the duration row binds there.
+type Point = (f64, f64, f64, f64, bool);
+
+/// The default DP energy function against the exact optimum on one operation.
+fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
     let s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
     let c = s.curves();
     let opts = ExactOptions::default();
@@ -216,7 +219,7 @@ fn check_paths(regen: Regeneration, above: f64, below: f64) {
         "ur.swing",
         "ur.back",
     ];
-    let rows: Vec<(&str, Vec<(f64, f64, f64, f64, bool)>)> = names
+    let rows: Vec<(&str, Vec<Point>)> = names
         .par_iter()
         .map(|&n| (n, dp_against_exact(&cell, n)))
         .collect();
