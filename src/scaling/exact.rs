@@ -46,7 +46,7 @@ use clarabel::solver::{
     SupportedConeT::{NonnegativeConeT, SecondOrderConeT},
 };
 
-use super::projected::{JointBounds, JointDrive, JointRow};
+use super::projected::{JointBounds, JointDrive, JointRow, widened};
 use super::{OperationScaling, RowScratch, joint_drives, project_rows};
 use crate::model::Regeneration;
 
@@ -397,6 +397,7 @@ impl ExactModel {
                 "the path-projected dynamics are not finite",
             ));
         }
+        // Limits widened to what the reference uses (as the DP does: it must stay feasible).
         let bounds = widened(path.bounds, &end_rows);
         let mut ub = vec![1.0f64; tau.len()];
         for i in 0..n_seg {
@@ -586,26 +587,6 @@ struct Limit {
     joint: usize,
     /// Torque (else acceleration).
     torque: bool,
-}
-
-/// Limits widened to what the reference itself uses at ν = 1, u = 0 (as the DP does: the
-/// time-optimal reference must stay feasible).
-fn widened(mut bounds: Vec<JointBounds>, rows: &[JointRow]) -> Vec<JointBounds> {
-    let dof = bounds.len();
-    for chunk in rows.chunks(dof) {
-        for (b, r) in bounds.iter_mut().zip(chunk) {
-            let widen = |lim: &mut f64, v: f64| {
-                let v = v.abs() * (1.0 + 1e-9) + 1e-12;
-                if v > *lim {
-                    *lim = v;
-                }
-            };
-            widen(&mut b.velocity, r.dq);
-            widen(&mut b.acceleration, r.ddq);
-            widen(&mut b.torque, r.b + r.c + r.d);
-        }
-    }
-    bounds
 }
 
 /// Which convex model of the concave √β terms to build; both carry tangent points per grid
@@ -980,22 +961,14 @@ pub fn trace(s: &OperationScaling, sol: &ExactSolution, period: f64) -> ExactTra
     use crate::trajectory::export::{self, Sampled};
     let dof = s.robot.dof();
     let total = sol.limit.max(sol.motion_duration);
-    let period = if period.is_finite() && period > 0.0 {
-        period
-    } else {
-        total
-    };
-    let n = (total / period - 1e-9).ceil().max(1.0) as usize;
-    let mut times: Vec<f64> = (0..n).map(|k| k as f64 * period).collect();
-    times.push(total);
+    let times = super::trace::ticks(total, period);
     let mut motion = Sampled::default();
     let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     for &t in &times {
-        let tm = t;
-        let moving = tm > 0.0 && tm < sol.motion_duration;
+        let moving = t > 0.0 && t < sol.motion_duration;
         let (tau, nu, u) = if moving {
-            sol.timing.at(tm)
-        } else if tm <= 0.0 {
+            sol.timing.at(t)
+        } else if t <= 0.0 {
             (0.0, 0.0, 0.0)
         } else {
             (s.reference.t0, 0.0, 0.0)

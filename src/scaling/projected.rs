@@ -354,21 +354,32 @@ impl PathSamples {
     /// time-optimal by definition (an imported CSV or a spline between TOPP-RA grid points may
     /// exceed a limit by a hair), and the DP must at least be able to follow it.
     pub fn effective_bounds(&self) -> Vec<JointBounds> {
-        let mut out = self.bounds.clone();
-        for s in 0..self.n() {
-            for (i, r) in self.sample(s).iter().enumerate() {
-                let b = &mut out[i];
-                let widen = |lim: &mut f64, v: f64| {
-                    let v = v.abs() * (1.0 + 1e-9) + 1e-12;
-                    if v > *lim {
-                        *lim = v;
-                    }
-                };
-                widen(&mut b.velocity, r.dq);
-                widen(&mut b.acceleration, r.ddq);
-                widen(&mut b.torque, r.b + r.c + r.d);
-            }
-        }
-        out
+        widened(
+            self.bounds.clone(),
+            (0..self.n()).flat_map(|s| self.sample(s)),
+        )
     }
+}
+
+/// `bounds` (one per joint) widened to what `rows` (joint-major per sample, as in
+/// [`PathSamples::rows`]) use at ν = 1, u = 0, i.e. along the reference itself.
+pub(crate) fn widened<'a>(
+    mut bounds: Vec<JointBounds>,
+    rows: impl IntoIterator<Item = &'a JointRow>,
+) -> Vec<JointBounds> {
+    let dof = bounds.len().max(1);
+    let widen = |lim: &mut f64, v: f64| {
+        let v = v.abs() * (1.0 + 1e-9) + 1e-12;
+        if v > *lim {
+            *lim = v;
+        }
+    };
+    for (k, r) in rows.into_iter().enumerate() {
+        if let Some(b) = bounds.get_mut(k % dof) {
+            widen(&mut b.velocity, r.dq);
+            widen(&mut b.acceleration, r.ddq);
+            widen(&mut b.torque, r.b + r.c + r.d);
+        }
+    }
+    bounds
 }

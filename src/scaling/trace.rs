@@ -69,7 +69,7 @@ impl Timing<'_> {
 }
 
 /// Times `0, p, 2p, …` below `duration`, then `duration` itself.
-fn ticks(duration: f64, period: f64) -> Vec<f64> {
+pub(crate) fn ticks(duration: f64, period: f64) -> Vec<f64> {
     let period = if period.is_finite() && period > 0.0 {
         period
     } else {
