@@ -5,7 +5,8 @@
 //!
 //! 1. [`syntax`] parses the text (pest grammar `grammar/cell.pest`) into a span-carrying tree;
 //! 2. [`lower`] resolves names and units into the SI [`model`], with [`diagnostic`]s on error;
-//! 3. [`dynamics`] builds rigid-body robot models (DH, URDF, built-in) and inverse dynamics;
+//! 3. [`dynamics`] builds rigid-body robot models (DH, URDF, built-in: [`catalogue`]) and
+//!    inverse dynamics;
 //!    [`energy`] holds the motor power model;
 //! 4. [`trajectory`] computes each operation's time-optimal reference q0(tau);
 //! 5. [`scaling`] runs the dynamic time-scaling DP: energy functions E*(t_f) and trajectories;
@@ -22,6 +23,7 @@
 //! hidden from the documentation.
 #![deny(missing_docs)]
 
+pub mod catalogue;
 #[doc(hidden)]
 pub mod cli;
 pub mod diagnostic;

@@ -3,7 +3,7 @@
 //! In: a library name. Out: its [`SourceModel`]. Sources and the values chosen where nothing is
 //! published are documented in `docs/dynamics.md`.
 
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::FRAC_PI_2;
 
 use super::{Drive, DynamicsError, GENERIC_DRIVE, Joint, JointLimits, SourceModel, chain};
 use crate::model::{DhConvention, DhLink, JointKind};
@@ -102,16 +102,8 @@ fn puma560() -> Result<SourceModel, DynamicsError> {
     // joint 2; joints 1–3 share that motor type, the wrist motors are a smaller type.
     let resistance = [1.6, 1.6, 1.6, 1.2, 1.2, 1.2];
     let kt = [0.228, 0.228, 0.228, 0.076, 0.076, 0.076];
-    // Joint limits (chosen; see docs/dynamics.md).
-    let deg = PI / 180.0;
-    let position = [
-        (-160.0, 160.0),
-        (-45.0, 225.0),
-        (-225.0, 45.0),
-        (-110.0, 170.0),
-        (-100.0, 100.0),
-        (-266.0, 266.0),
-    ];
+    // Joint limits (chosen; see docs/dynamics.md); positions from the catalogue.
+    let position = crate::catalogue::builtin_position_limits("puma560").unwrap_or_default();
     let velocity = [8.0, 10.0, 10.0, 5.0, 5.0, 5.0];
     let torque = [97.6, 186.4, 89.4, 24.2, 20.1, 21.3];
     let joints = (0..6)
@@ -131,7 +123,7 @@ fn puma560() -> Result<SourceModel, DynamicsError> {
                 viscous: b[i] * g * g,
                 coulomb: g * (f64::abs(tp) + f64::abs(tn)) / 2.0,
                 limits: JointLimits {
-                    position: (position[i].0 * deg, position[i].1 * deg),
+                    position: position[i],
                     velocity: velocity[i],
                     acceleration: f64::INFINITY,
                     torque: torque[i],
@@ -201,15 +193,7 @@ fn ur10() -> Result<SourceModel, DynamicsError> {
         ),
     ];
     let (links, tool) = chain::dh_chain(DhConvention::Standard, &rows)?;
-    let two_pi = 2.0 * PI;
-    let position = [
-        (-two_pi, two_pi),
-        (-two_pi, two_pi),
-        (-PI, PI),
-        (-two_pi, two_pi),
-        (-two_pi, two_pi),
-        (-two_pi, two_pi),
-    ];
+    let position = crate::catalogue::builtin_position_limits("ur10").unwrap_or_default();
     let velocity = [2.16, 2.16, 3.15, 3.2, 3.2, 3.2];
     let torque = [330.0, 330.0, 150.0, 54.0, 54.0, 54.0];
     let joints = (0..6)

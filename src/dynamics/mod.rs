@@ -26,16 +26,7 @@ pub use rnea::{Data, PathCoefficients, bias, gravity, mass_matrix, project, rnea
 
 pub(crate) use chain::Link;
 
-/// Names of the built-in robot models.
-pub const BUILTIN_NAMES: &[&str] = &["puma560", "ur10"];
-
-/// Number of joints of a built-in robot, or `None` for an unknown name.
-pub fn builtin_dof(name: &str) -> Option<usize> {
-    match name {
-        "puma560" | "ur10" => Some(6),
-        _ => None,
-    }
-}
+pub use crate::catalogue::{BUILTIN_NAMES, builtin_dof};
 
 /// A robot's rigid-body and drive model, read-only once built.
 #[derive(Debug, Clone)]

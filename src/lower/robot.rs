@@ -58,14 +58,14 @@ fn builtin_source(lw: &mut Lower, name: &ast::Ident) -> (RobotSource, Option<usi
     let source = RobotSource::Builtin {
         name: name.name.clone(),
     };
-    if let Some(n) = crate::dynamics::builtin_dof(&name.name) {
+    if let Some(n) = crate::catalogue::builtin_dof(&name.name) {
         return (source, Some(n));
     }
     lw.sink.error(Error::UnknownName {
         kind: NameKind::Model,
         name: name.name.clone(),
         span: name.span,
-        candidates: strings(crate::dynamics::BUILTIN_NAMES),
+        candidates: strings(crate::catalogue::BUILTIN_NAMES),
     });
     (source, None)
 }
@@ -289,12 +289,11 @@ pub(super) fn effective_limits(robot: &model::Robot) -> Option<Vec<(f64, f64)>> 
     }
     let n = robot.dof?;
     // Only built-in models have limits of their own (a DH table has none; a URDF file is read
-    // by the dynamics stage).
-    if !matches!(robot.source, RobotSource::Builtin { .. }) {
+    // by the dynamics stage), from the catalogue: no dynamics model is built here.
+    let RobotSource::Builtin { name } = &robot.source else {
         return None;
-    }
-    let m = crate::dynamics::RobotModel::from_robot(robot).ok()?;
-    let lims: Vec<(f64, f64)> = m.joints.iter().map(|j| j.limits.position).collect();
+    };
+    let lims = crate::catalogue::builtin_position_limits(name)?.to_vec();
     (lims.len() == n && lims.iter().any(|(lo, hi)| lo.is_finite() || hi.is_finite()))
         .then_some(lims)
 }
