@@ -1388,6 +1388,19 @@ pub fn trace_nu(model: &DpModel, data: &DpData, duration: f64) -> Result<NuProfi
         idx[k] = s;
         at[k] = back;
     }
+    profile_from_rows(model, &idx, duration, dp_energy)
+}
+
+/// The ν profile through the traced virtual rows `idx` (one per step boundary), its first step
+/// solved for the exact `duration` (ν_0 = 2Δ/t_1 − ν_1), with its times, u per step and the
+/// sum of its step costs.
+fn profile_from_rows(
+    model: &DpModel,
+    idx: &[usize],
+    duration: f64,
+    dp_energy: f64,
+) -> Result<NuProfile, DpError> {
+    let n_tau = model.grid.n_tau;
     let mut nu: Vec<f64> = idx.iter().map(|&r| model.vnu[r]).collect();
     // The first step takes whatever time the others leave: exact duration whenever ν_0 ∈ [0, 1].
     let rest: f64 = (1..n_tau)
