@@ -126,7 +126,7 @@ pub fn run(args: &Args) -> CmdResult {
 
     let table = export::evaluate(&robot, motion, cell.settings.regeneration);
     if let Some(path) = &args.output {
-        export::write_csv(path, &table)
+        crate::report::write_atomic(path, export::to_csv(&table).as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     if args.duration.is_none() {

@@ -8,7 +8,6 @@
 //! of peaks against limits. Same input, same bytes: fixed float formatting.
 
 use std::fmt::Write as _;
-use std::path::Path;
 
 use crate::dynamics::{self, RobotModel};
 use crate::energy::{self, EnergyByRegen};
@@ -151,11 +150,6 @@ fn fixed(v: f64) -> String {
     } else {
         s
     }
-}
-
-/// Writes [`to_csv`] to `path`, whole or not at all.
-pub fn write_csv(path: &Path, table: &Table) -> std::io::Result<()> {
-    crate::report::write_atomic(path, to_csv(table).as_bytes())
 }
 
 /// Peak absolute velocity, acceleration and torque of each joint over the samples.
