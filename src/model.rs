@@ -179,9 +179,20 @@ pub struct DpGrid {
     /// with `N_t` points, i.e. a lateness step `dt/8^j`; 0 is the single run of the paper.
     pub refine: usize,
     /// Grading `p` of the ν grid, `ν_j = 1 − (1 − j/(N_ν − 1))^p`: 1 is uniform (the whole-range
-    /// run), larger is denser towards ν = 1 (the refinement runs: `scaling::dp::NU_GRADING`).
+    /// run), larger is denser towards ν = 1 (the refinement runs: [`NU_GRADING`]).
     pub nu_grading: f64,
 }
+
+/// Grading of the ν grid of the refinement runs near T0 ([`DpGrid::level`]):
+/// `ν_j = 1 − (1 − j/(N_ν − 1))^NU_GRADING`.
+///
+/// Denser towards ν = 1, where the durations just above T0 are decided (a path there runs at
+/// ν ≈ 1 and slows down briefly). The whole-range run stays uniform: towards ν = 0 the graded
+/// grid is coarser, which long durations feel (the pure inertia's closed form at 4.5·T0: 2.5 %
+/// instead of 2 % on 30 × 120). On `puma.carry` (docs/scaling.md, "Accuracy just above T0")
+/// the graded refinement runs are closer to converged runs than uniform ones at every t_f
+/// they cover.
+pub const NU_GRADING: f64 = 1.6;
 
 impl DpGrid {
     /// The grid of refinement run `j` (0: this grid), or `None` past [`DpGrid::refine`].
@@ -196,7 +207,7 @@ impl DpGrid {
         Some(DpGrid {
             stretch: 1.0 + (self.stretch - 1.0) / ratio,
             refine: 0,
-            nu_grading: crate::scaling::dp::NU_GRADING,
+            nu_grading: NU_GRADING,
             ..*self
         })
     }

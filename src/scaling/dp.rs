@@ -628,16 +628,8 @@ impl CostTables {
     }
 }
 
-/// Grading of the ν grid of the refinement runs near T0 ([`DpGrid::level`]):
-/// `ν_j = 1 − (1 − j/(N_ν − 1))^NU_GRADING`.
-///
-/// Denser towards ν = 1, where the durations just above T0 are decided (a path there runs at
-/// ν ≈ 1 and slows down briefly). The whole-range run stays uniform: towards ν = 0 the graded
-/// grid is coarser, which long durations feel (the pure inertia's closed form at 4.5·T0: 2.5 %
-/// instead of 2 % on 30 × 120). On `puma.carry` (docs/scaling.md, "Accuracy just above T0")
-/// the graded refinement runs are closer to converged runs than uniform ones at every t_f
-/// they cover.
-pub const NU_GRADING: f64 = 1.6;
+/// The grading of the refinement runs' ν grid, defined beside [`crate::model::DpGrid`].
+pub use crate::model::NU_GRADING;
 
 /// The ν grid: `N_ν` points from 0 to 1, increasing, `1 − (1 − j/(N_ν − 1))^grading`.
 pub fn nu_grid(n: usize, grading: f64) -> Vec<f64> {
