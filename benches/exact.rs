@@ -28,7 +28,7 @@ fn case_study(c: &mut Criterion) {
     let mut g = c.benchmark_group("energy");
     g.sample_size(10);
     g.bench_function("case_study", |b| {
-        b.iter(|| black_box(scaling::cell_energy(&cell, false).expect("energy")))
+        b.iter(|| black_box(scaling::cell_energy(&cell, &|| {}).expect("energy")))
     });
     g.finish();
 }

@@ -234,8 +234,41 @@ fn traceback_reproduces_duration_and_energy() {
 
 #[test]
 fn bad_grids_are_errors() {
-    assert!(DpModel::check_grid(&grid(0, 50, 100)).is_err());
-    assert!(DpModel::check_grid(&grid(30, 1, 100)).is_err());
+    use dp::{Allowed, DpError, GridParameter};
+    let e = DpModel::check_grid(&grid(0, 50, 100)).unwrap_err();
+    assert_eq!(
+        e,
+        DpError::BadGrid {
+            parameter: GridParameter::NTau,
+            value: 0.0,
+            allowed: Allowed::between(1.0, 100_000.0),
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "invalid DP grid: N_tau must be between 1 and 100000, got 0"
+    );
+    let e = DpModel::check_grid(&grid(30, 1, 100)).unwrap_err();
+    assert!(matches!(
+        e,
+        DpError::BadGrid {
+            parameter: GridParameter::NNu,
+            ..
+        }
+    ));
+    let e = DpModel::check_grid(&DpGrid {
+        stretch: 1.0,
+        ..grid(30, 50, 100)
+    })
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid DP grid: stretch must be greater than 1 (and at most 1000), got 1"
+    );
+    assert!(matches!(
+        DpModel::check_grid(&grid(100_000, 10_000, 1_000)),
+        Err(DpError::TooLarge { .. })
+    ));
     assert!(
         DpModel::check_grid(&DpGrid {
             stretch: 1.0,

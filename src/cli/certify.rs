@@ -8,6 +8,7 @@
 
 use std::fmt::Write as _;
 
+use super::diagnose::Diagnose;
 use super::{CliError, CmdResult};
 use crate::model::{Cell, OpId};
 use crate::scaling::exact::{ExactModel, ExactOptions, ExactSolution};

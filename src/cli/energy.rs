@@ -8,6 +8,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use super::diagnose::Diagnose;
 use super::{CliError, CmdResult};
 use crate::model::{Cell, DpGrid, OpId};
 use crate::report::plot::{Dash, LineChart, Series};
@@ -265,8 +266,7 @@ pub fn run(args: &Args) -> CmdResult {
             vec![(cell.op(op).qualified_name(), s.curves())]
         }
         None => {
-            let all = scaling::cell_energy_with(&cell, grid, true)
-                .map_err(|d| CliError::diagnostics(&cell.sources, &[d]))?;
+            let all = super::progress::cell_energy(&cell, grid, true)?;
             all.into_iter()
                 .enumerate()
                 .filter_map(|(i, c)| c.map(|c| (cell.operations[i].qualified_name(), c)))

@@ -7,6 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::diagnose::Diagnose;
 use super::{CliError, CmdResult};
 use crate::milp::{HighsOption, SolveError, SolveOptions};
 use crate::model::{Cell, CycleBound, OperationKind, Scaling};
@@ -212,9 +213,7 @@ pub fn motion_curves(cell: &Cell) -> Result<Vec<Option<MotionCurves>>, CliError>
     {
         return Ok(vec![None; cell.operations.len()]);
     }
-    let progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
-    crate::scaling::cell_energy(cell, progress)
-        .map_err(|d| CliError::diagnostics(&cell.sources, &[d]))
+    super::progress::cell_energy(cell, cell.settings.dp, true)
 }
 
 /// Writes one trajectory CSV per motion operation, traced at its scheduled duration with the

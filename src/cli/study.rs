@@ -11,12 +11,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use super::diagnose::Diagnose;
 use super::energy::GridArgs;
 use super::find_op;
 use super::{CliError, CmdResult};
 use crate::model::DpGrid;
 use crate::report::plot::{Dash, LineChart, Series};
-use crate::scaling::{self, EnergyCurves, OperationScaling};
+use crate::scaling::{EnergyCurves, OperationScaling};
 
 /// Arguments of `cellc study`.
 #[derive(Debug, clap::Args)]
@@ -149,7 +150,8 @@ pub fn run(args: &Args) -> CmdResult {
     let op = find_op(&cell, &args.op)?;
     let name = cell.op(op).qualified_name();
     let axes = [Axis::Nu, Axis::Tau, Axis::T];
-    let bar = scaling::progress_bar(true, (axes.len() * (FACTORS.len() + 1)) as u64, "study");
+    let bar =
+        super::progress::progress_bar(true, (axes.len() * (FACTORS.len() + 1)) as u64, "study");
     let mut rows = Vec::new();
     for axis in axes {
         let bench_grid = axis.scale(base, BENCH);

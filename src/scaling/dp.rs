@@ -85,12 +85,110 @@ const UNREACHABLE64: f64 = UNREACHABLE as f64;
 /// Δ/`DEFAULT_SUB` (the coefficients are interpolated linearly between the samples of a piece).
 pub const DEFAULT_SUB: usize = 8;
 
+/// A parameter of the DP grid (or of the model built on it), as named in error messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GridParameter {
+    /// `N_τ`, steps along τ.
+    NTau,
+    /// `N_ν`, grid points along ν.
+    NNu,
+    /// `N_t`, grid points along t.
+    NT,
+    /// The longest execution time as a multiple of T0.
+    Stretch,
+    /// The number of refinement runs.
+    Refine,
+    /// The grading of the ν grid.
+    NuGrading,
+    /// Virtual rows per ν gap ([`DpModel::new`]).
+    FracRows,
+}
+
+impl std::fmt::Display for GridParameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            GridParameter::NTau => "N_tau",
+            GridParameter::NNu => "N_nu",
+            GridParameter::NT => "N_t",
+            GridParameter::Stretch => "stretch",
+            GridParameter::Refine => "refine",
+            GridParameter::NuGrading => "the nu grading",
+            GridParameter::FracRows => "fractional rows per gap",
+        })
+    }
+}
+
+/// The values a grid parameter may take: `min..=max`, or `(min, max]` when `min_exclusive`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Allowed {
+    /// Lower bound.
+    pub min: f64,
+    /// Upper bound (included).
+    pub max: f64,
+    /// Whether `min` itself is excluded.
+    pub min_exclusive: bool,
+}
+
+impl Allowed {
+    /// `min..=max`.
+    pub const fn between(min: f64, max: f64) -> Allowed {
+        Allowed {
+            min,
+            max,
+            min_exclusive: false,
+        }
+    }
+
+    /// Whether `value` lies in the range (NaN never does).
+    pub fn contains(&self, value: f64) -> bool {
+        let above = if self.min_exclusive {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        above && value <= self.max
+    }
+}
+
+impl std::fmt::Display for Allowed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.min_exclusive {
+            write!(f, "greater than {} (and at most {})", self.min, self.max)
+        } else {
+            write!(f, "between {} and {}", self.min, self.max)
+        }
+    }
+}
+
 /// Why the DP cannot run.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DpError {
-    /// A grid size out of range.
-    BadGrid(&'static str),
+    /// A grid parameter out of its range.
+    #[error("invalid DP grid: {parameter} must be {allowed}, got {value}")]
+    BadGrid {
+        /// Which parameter.
+        parameter: GridParameter,
+        /// Its value.
+        value: f64,
+        /// The values it may take.
+        allowed: Allowed,
+    },
+    /// The grid is too large to run: `N_τ · N_ν² · N_t` over [`MAX_WORK`].
+    #[error("invalid DP grid: N_tau * N_nu^2 * N_t is too large ({work:e}, at most {max:e})")]
+    TooLarge {
+        /// `N_τ · N_ν² · N_t`.
+        work: f64,
+        /// [`MAX_WORK`].
+        max: f64,
+    },
+    /// The path samples fail [`PathSamples::is_consistent`].
+    #[error("invalid DP grid: path samples are inconsistent")]
+    InconsistentSamples,
+    /// [`trace_nu`] was given the data of a forward run that did not keep its layers.
+    #[error("invalid DP grid: trace needs the layers of forward(.., keep = true)")]
+    LayersNotKept,
     /// The path samples were laid out for another number of τ steps than `N_τ`.
+    #[error("DP needs path samples of {expected} steps, got {found}")]
     SampleCount {
         /// Needed.
         expected: usize,
@@ -98,6 +196,7 @@ pub enum DpError {
         found: usize,
     },
     /// The requested duration is outside `[T0, stretch·T0]`.
+    #[error("duration {duration:.4} s is outside the DP range [{min:.4}, {max:.4}] s")]
     OutOfRange {
         /// Requested duration, s.
         duration: f64,
@@ -107,28 +206,43 @@ pub enum DpError {
         max: f64,
     },
     /// No feasible trajectory reaches the requested duration on this grid.
+    #[error("no feasible trajectory of duration {duration:.4} s on the DP grid")]
     Infeasible {
         /// Requested duration, s.
         duration: f64,
     },
 }
 
-impl std::fmt::Display for DpError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            DpError::BadGrid(what) => write!(f, "invalid DP grid: {what}"),
-            DpError::SampleCount { expected, found } => {
-                write!(f, "DP needs path samples of {expected} steps, got {found}")
-            }
-            DpError::OutOfRange { duration, min, max } => write!(
-                f,
-                "duration {duration:.4} s is outside the DP range [{min:.4}, {max:.4}] s"
-            ),
-            DpError::Infeasible { duration } => write!(
-                f,
-                "no feasible trajectory of duration {duration:.4} s on the DP grid"
-            ),
-        }
+/// The largest `N_τ · N_ν² · N_t` a grid may have.
+pub const MAX_WORK: f64 = 1e12;
+
+/// The ranges of the grid parameters, in the order [`DpModel::check_grid`] checks them.
+const GRID_RANGES: [(GridParameter, Allowed); 6] = [
+    (GridParameter::NTau, Allowed::between(1.0, 100_000.0)),
+    (GridParameter::NNu, Allowed::between(2.0, 10_000.0)),
+    (GridParameter::NT, Allowed::between(2.0, 1_000_000.0)),
+    (
+        GridParameter::Stretch,
+        Allowed {
+            min: 1.0,
+            max: 1000.0,
+            min_exclusive: true,
+        },
+    ),
+    (GridParameter::Refine, Allowed::between(0.0, 8.0)),
+    (GridParameter::NuGrading, Allowed::between(1.0, 4.0)),
+];
+
+/// Checks one parameter against its range.
+fn check_parameter(parameter: GridParameter, value: f64, allowed: Allowed) -> Result<(), DpError> {
+    if allowed.contains(value) {
+        Ok(())
+    } else {
+        Err(DpError::BadGrid {
+            parameter,
+            value,
+            allowed,
+        })
     }
 }
 
@@ -677,29 +791,24 @@ impl Pair {
 impl DpModel {
     /// Checks a grid before anything is sampled.
     pub fn check_grid(grid: &DpGrid) -> Result<(), DpError> {
-        if grid.n_tau < 1 || grid.n_tau > 100_000 {
-            return Err(DpError::BadGrid("N_tau must be between 1 and 100000"));
-        }
-        if grid.n_nu < 2 || grid.n_nu > 10_000 {
-            return Err(DpError::BadGrid("N_nu must be between 2 and 10000"));
-        }
-        if grid.n_t < 2 || grid.n_t > 1_000_000 {
-            return Err(DpError::BadGrid("N_t must be between 2 and 1000000"));
-        }
-        if !(grid.stretch.is_finite() && grid.stretch > 1.0 && grid.stretch <= 1000.0) {
-            return Err(DpError::BadGrid(
-                "stretch must be greater than 1 (and at most 1000)",
-            ));
-        }
-        if grid.refine > 8 {
-            return Err(DpError::BadGrid("refine must be between 0 and 8"));
-        }
-        if !(grid.nu_grading >= 1.0 && grid.nu_grading <= 4.0) {
-            return Err(DpError::BadGrid("the nu grading must be between 1 and 4"));
+        for (parameter, allowed) in GRID_RANGES {
+            let value = match parameter {
+                GridParameter::NTau => grid.n_tau as f64,
+                GridParameter::NNu => grid.n_nu as f64,
+                GridParameter::NT => grid.n_t as f64,
+                GridParameter::Stretch => grid.stretch,
+                GridParameter::Refine => grid.refine as f64,
+                GridParameter::NuGrading => grid.nu_grading,
+                GridParameter::FracRows => continue,
+            };
+            check_parameter(parameter, value, allowed)?;
         }
         let work = grid.n_nu as f64 * grid.n_nu as f64 * grid.n_tau as f64 * grid.n_t as f64;
-        if work > 1e12 {
-            return Err(DpError::BadGrid("N_tau * N_nu^2 * N_t is too large"));
+        if work > MAX_WORK {
+            return Err(DpError::TooLarge {
+                work,
+                max: MAX_WORK,
+            });
         }
         Ok(())
     }
@@ -713,9 +822,11 @@ impl DpModel {
         frac_rows: usize,
     ) -> Result<DpModel, DpError> {
         Self::check_grid(&grid)?;
-        if frac_rows == 0 || frac_rows > 64 {
-            return Err(DpError::BadGrid("fractional rows per gap must be 1..=64"));
-        }
+        check_parameter(
+            GridParameter::FracRows,
+            frac_rows as f64,
+            Allowed::between(1.0, 64.0),
+        )?;
         if samples.steps != grid.n_tau {
             return Err(DpError::SampleCount {
                 expected: grid.n_tau,
@@ -723,7 +834,7 @@ impl DpModel {
             });
         }
         if !samples.is_consistent() {
-            return Err(DpError::BadGrid("path samples are inconsistent"));
+            return Err(DpError::InconsistentSamples);
         }
         let dof = samples.dof;
         let t0 = samples.t0;
@@ -1266,14 +1377,10 @@ pub fn trace_nu(model: &DpModel, data: &DpData, duration: f64) -> Result<NuProfi
         });
     }
     if !data.kept || data.layers.len() != layer * n_tau {
-        return Err(DpError::BadGrid(
-            "trace needs the layers of forward(.., keep = true)",
-        ));
+        return Err(DpError::LayersNotKept);
     }
     if data.layer_edges.len() != n_nu * n_tau {
-        return Err(DpError::BadGrid(
-            "trace needs the layers of forward(.., keep = true)",
-        ));
+        return Err(DpError::LayersNotKept);
     }
     let layer_k = |k: usize| &data.layers[(k - 1) * layer..k * layer];
     let edges_k = |k: usize| &data.layer_edges[(k - 1) * n_nu..k * n_nu];

@@ -16,7 +16,6 @@ pub mod trace;
 
 use rayon::prelude::*;
 
-use crate::diagnostic::Diagnostic;
 use crate::dynamics::{self, DynamicsError, RobotModel};
 use crate::energy;
 use crate::model::{Cell, DpGrid, OpId, OperationKind, Regeneration};
@@ -43,67 +42,25 @@ pub struct EnergyCurves {
     pub hold_power_start: f64,
 }
 
-/// Why an operation's energy functions could not be computed. Span-free.
-#[derive(Debug, Clone, PartialEq)]
+/// Why an operation's energy functions could not be computed. Span-free: the CLI places it
+/// at the operation or its robot.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ScalingError {
     /// The operation is not a motion.
+    #[error("the operation is not a motion")]
     NotAMotion,
     /// The robot model could not be built.
+    #[error(transparent)]
     Dynamics(DynamicsError),
     /// The reference trajectory could not be built.
+    #[error(transparent)]
     Trajectory(TrajectoryError),
     /// Path samples failed.
-    Samples(SampleError),
+    #[error(transparent)]
+    Samples(#[from] SampleError),
     /// The DP failed.
-    Dp(DpError),
-}
-
-impl std::fmt::Display for ScalingError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ScalingError::NotAMotion => write!(f, "the operation is not a motion"),
-            ScalingError::Dynamics(e) => write!(f, "{e}"),
-            ScalingError::Trajectory(e) => write!(f, "{e}"),
-            ScalingError::Samples(e) => write!(f, "{e}"),
-            ScalingError::Dp(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for ScalingError {}
-
-impl From<SampleError> for ScalingError {
-    fn from(e: SampleError) -> Self {
-        ScalingError::Samples(e)
-    }
-}
-
-impl From<DpError> for ScalingError {
-    fn from(e: DpError) -> Self {
-        ScalingError::Dp(e)
-    }
-}
-
-impl ScalingError {
-    /// The error as a diagnostic at the operation (or its robot, for model errors).
-    pub fn diagnostic(&self, cell: &Cell, op: OpId) -> Diagnostic {
-        let operation = cell.operations.get(op.0);
-        let name = operation.map_or_else(|| format!("#{}", op.0), |o| o.qualified_name());
-        match self {
-            ScalingError::Trajectory(e) => e.diagnostic(cell, op),
-            ScalingError::Dynamics(e) => {
-                let span = operation
-                    .and_then(|o| cell.robots.get(o.robot.0))
-                    .map(|r| r.span)
-                    .unwrap_or_default();
-                Diagnostic::error(e.to_string(), span)
-            }
-            other => Diagnostic::error(
-                format!("energy function of `{name}`: {other}"),
-                operation.map(|o| o.span).unwrap_or_default(),
-            ),
-        }
-    }
+    #[error(transparent)]
+    Dp(#[from] DpError),
 }
 
 /// Everything the DP, the baselines and the traceback need for one operation.
@@ -457,26 +414,22 @@ fn merge_runs(runs: &[(Vec<f64>, Vec<f64>)]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Energy functions of every motion operation of `cell` (`None` for holds and given energy
-/// functions), computed in parallel with rayon. The first failing operation (in declaration
-/// order) is reported at its span.
-#[allow(clippy::result_large_err)] // the contract's error type
-pub fn cell_energy(cell: &Cell, progress: bool) -> Result<Vec<Option<EnergyCurves>>, Diagnostic> {
+/// functions), computed in parallel with rayon; `progress` is called once per finished motion
+/// (from rayon's threads). The first failing operation in declaration order is returned with its
+/// error.
+pub fn cell_energy(
+    cell: &Cell,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Option<EnergyCurves>>, (OpId, ScalingError)> {
     cell_energy_with(cell, cell.settings.dp, progress)
 }
 
 /// [`cell_energy`] with an explicit DP grid.
-#[allow(clippy::result_large_err)]
 pub fn cell_energy_with(
     cell: &Cell,
     grid: DpGrid,
-    progress: bool,
-) -> Result<Vec<Option<EnergyCurves>>, Diagnostic> {
-    let motions = cell
-        .operations
-        .iter()
-        .filter(|o| matches!(o.kind, OperationKind::Move(_)))
-        .count();
-    let bar = progress_bar(progress, motions as u64, "energy functions");
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Option<EnergyCurves>>, (OpId, ScalingError)> {
     let results: Vec<Result<Option<EnergyCurves>, ScalingError>> = (0..cell.operations.len())
         .into_par_iter()
         .map(|i| {
@@ -486,37 +439,13 @@ pub fn cell_energy_with(
             }
             let s = OperationScaling::new(cell, OpId(i), grid)?;
             let c = s.curves();
-            if let Some(b) = &bar {
-                b.inc(1);
-            }
+            progress();
             Ok(Some(c))
         })
         .collect();
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    let mut out = Vec::with_capacity(results.len());
-    for (i, r) in results.into_iter().enumerate() {
-        match r {
-            Ok(c) => out.push(c),
-            Err(e) => return Err(e.diagnostic(cell, OpId(i))),
-        }
-    }
-    Ok(out)
-}
-
-/// A progress bar on stderr (hidden when stderr is not a terminal or `show` is false).
-pub fn progress_bar(show: bool, len: u64, what: &str) -> Option<indicatif::ProgressBar> {
-    use std::io::IsTerminal;
-    if !show || !std::io::stderr().is_terminal() {
-        return None;
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({elapsed})")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(what.to_string());
-    Some(bar)
+    results
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| r.map_err(|e| (OpId(i), e)))
+        .collect()
 }

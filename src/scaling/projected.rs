@@ -56,11 +56,13 @@ pub struct JointRow {
 }
 
 /// Why path samples could not be built.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SampleError {
     /// T0 not finite and positive.
+    #[error("time-optimal duration {0} s is not positive")]
     BadDuration(f64),
     /// `drives` and `bounds` lengths differ from the number of joints, or no joint.
+    #[error("inconsistent joint data: {drives} drives and {bounds} limit sets")]
     BadJoints {
         /// Number of drives.
         drives: usize,
@@ -68,29 +70,13 @@ pub enum SampleError {
         bounds: usize,
     },
     /// A coefficient came out NaN or infinite.
+    #[error("path-projected dynamics of joint {} are not finite at tau = {tau:.4} s", joint + 1)]
     NotFinite {
         /// Sample position τ, s.
         tau: f64,
         /// Joint index, 0-based.
         joint: usize,
     },
-}
-
-impl std::fmt::Display for SampleError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SampleError::BadDuration(t) => write!(f, "time-optimal duration {t} s is not positive"),
-            SampleError::BadJoints { drives, bounds } => write!(
-                f,
-                "inconsistent joint data: {drives} drives and {bounds} limit sets"
-            ),
-            SampleError::NotFinite { tau, joint } => write!(
-                f,
-                "path-projected dynamics of joint {} are not finite at tau = {tau:.4} s",
-                joint + 1
-            ),
-        }
-    }
 }
 
 /// Where the DP's stage costs split the path and how densely the coefficients are sampled.

@@ -1,0 +1,48 @@
+//! Progress on stderr for the long-running commands.
+//!
+//! In: a length and a label. Out: an indicatif bar on stderr, or nothing when stderr is not a
+//! terminal. The library reports progress through plain callbacks
+//! ([`crate::scaling::cell_energy`]); this is where they meet the terminal.
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// A progress bar on stderr (hidden when stderr is not a terminal or `show` is false).
+pub fn progress_bar(show: bool, len: u64, what: &str) -> Option<ProgressBar> {
+    if !show || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = ProgressBar::new(len);
+    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({elapsed})") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    Some(bar)
+}
+
+/// The energy functions of every motion of `cell` on `grid` ([`crate::scaling::cell_energy_with`]),
+/// with a bar counting the motions when `show` and stderr is a terminal.
+pub fn cell_energy(
+    cell: &crate::model::Cell,
+    grid: crate::model::DpGrid,
+    show: bool,
+) -> Result<Vec<Option<crate::scaling::EnergyCurves>>, super::CliError> {
+    use super::diagnose::Diagnose;
+    let motions = cell
+        .operations
+        .iter()
+        .filter(|o| matches!(o.kind, crate::model::OperationKind::Move(_)))
+        .count();
+    let bar = progress_bar(show, motions as u64, "energy functions");
+    let tick = || {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    };
+    let result = crate::scaling::cell_energy_with(cell, grid, &tick);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    result.map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
+}
