@@ -8,6 +8,7 @@
 //! limit whenever t_f ≥ √1.5 · T0, so there the DP's optimum must approach it.
 
 use cellc::model::{DpGrid, Regeneration};
+use cellc::report::energy::{ENERGY_SCHEMA, EnergyDoc};
 use cellc::scaling::dp::{self, DpData, DpModel};
 use cellc::scaling::projected::{
     JointBounds, JointDrive, JointRow, PathSamples, SampleError, SampleLayout,
@@ -455,28 +456,34 @@ fn cli_energy_json_and_plot() {
         svg.to_str().expect("utf-8"),
     ]);
     assert!(ok, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
-    let op = &v["operations"][0];
-    assert_eq!(op["op"], "puma.carry");
+    let doc: EnergyDoc = serde_json::from_str(&out).expect("energy JSON");
+    assert_eq!(doc.schema, ENERGY_SCHEMA);
+    assert_eq!(doc.operations.len(), 1);
+    let op = &doc.operations[0];
+    assert_eq!(op.op, "puma.carry");
     // The finest refinement run's 101 points, then each coarser run's points above the next
     // finer run's range (8 times shorter): 101 + 3 · (100 − 12).
-    let durations: Vec<f64> = op["durations"]
-        .as_array()
-        .expect("array")
-        .iter()
-        .filter_map(|d| d.as_f64())
-        .collect();
-    assert_eq!(v["grid"]["refine"], 3);
+    let durations: Vec<f64> = op.durations.iter().map(|d| d.0).collect();
+    assert_eq!(
+        (doc.grid.refine, doc.grid.n_t, doc.grid.stretch.0),
+        (3, 101, 5.0)
+    );
     assert_eq!(durations.len(), 101 + 3 * (100 - 12));
     assert!(durations.windows(2).all(|w| w[0] < w[1]));
-    let t0 = op["t0"].as_f64().expect("t0");
+    let t0 = op.t0.0;
     assert!((durations[0] / t0 - 1.0).abs() < 1e-6);
     assert!((durations[durations.len() - 1] / (5.0 * t0) - 1.0).abs() < 1e-6);
-    let dynamic = op["dynamic"].as_array().expect("array");
-    let linear = op["linear"].as_array().expect("array");
-    for (d, l) in dynamic.iter().zip(linear) {
-        assert!(d.as_f64().expect("num") <= l.as_f64().expect("num") + 1e-6);
+    assert_eq!(op.dynamic.len(), durations.len());
+    assert_eq!(op.linear.len(), durations.len());
+    assert_eq!(op.none.len(), durations.len());
+    for (d, l) in op.dynamic.iter().zip(&op.linear) {
+        assert!(d.0.is_finite() && d.0 <= l.0 + 1e-6, "{} > {}", d.0, l.0);
     }
+    assert!(op.hold_power_start.0 > 0.0 && op.hold_power_end.0 > 0.0);
+    // The document reads back to what was written.
+    let again_doc: EnergyDoc =
+        serde_json::from_str(&doc.to_json().expect("json")).expect("round trip");
+    assert_eq!(again_doc, doc);
     let text = std::fs::read_to_string(&svg).expect("svg written");
     assert!(text.contains("dynamic scaling") && text.ends_with("</svg>\n"));
     // Same input, same bytes.

@@ -3,7 +3,8 @@
 //!
 //! In: a .cell file, optionally one operation and DP grid overrides. Out: on stdout a table per
 //! operation (T0, E at selected multiples of T0, savings), or the whole curves as CSV
-//! (`op,t_f,dynamic,linear,none`) or JSON; with `--plot`, an SVG chart per operation.
+//! (`op,t_f,dynamic,linear,none`) or JSON (`report::energy::EnergyDoc`); with `--plot`, an SVG
+//! chart per operation.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -136,43 +137,6 @@ pub fn table(name: &str, c: &EnergyCurves) -> String {
     s
 }
 
-fn json_num(v: f64) -> serde_json::Value {
-    if v.is_finite() {
-        // Fixed 6 significant decimals keep the output byte-identical and readable.
-        serde_json::Value::from((v * 1e6).round() / 1e6)
-    } else {
-        serde_json::Value::Null
-    }
-}
-
-/// The JSON document of several operations' curves.
-pub fn to_json(curves: &[(String, EnergyCurves)], grid: &DpGrid) -> String {
-    let ops: Vec<serde_json::Value> = curves
-        .iter()
-        .map(|(name, c)| {
-            let arr =
-                |v: &[f64]| serde_json::Value::Array(v.iter().map(|&x| json_num(x)).collect());
-            serde_json::json!({
-                "op": name,
-                "t0": json_num(c.t0),
-                "hold_power_start": json_num(c.hold_power_start),
-                "hold_power_end": json_num(c.hold_power_end),
-                "durations": arr(&c.durations),
-                "dynamic": arr(&c.dynamic),
-                "linear": arr(&c.linear),
-                "none": arr(&c.none),
-            })
-        })
-        .collect();
-    let doc = serde_json::json!({
-        "grid": {"n_tau": grid.n_tau, "n_nu": grid.n_nu, "n_t": grid.n_t, "stretch": grid.stretch, "refine": grid.refine},
-        "operations": ops,
-    });
-    let mut s = serde_json::to_string_pretty(&doc).unwrap_or_default();
-    s.push('\n');
-    s
-}
-
 /// The CSV of several operations' curves: `op,t_f,dynamic,linear,none`.
 pub fn to_csv(curves: &[(String, EnergyCurves)]) -> String {
     let mut s = String::from("op,t_f,dynamic,linear,none\n");
@@ -280,7 +244,11 @@ pub fn run(args: &Args) -> CmdResult {
         )));
     }
     if args.json {
-        print!("{}", to_json(&curves, &grid));
+        let doc = crate::report::energy::EnergyDoc::new(&curves, &grid);
+        let text = doc
+            .to_json()
+            .map_err(|e| CliError::message(format!("energy JSON: {e}")))?;
+        print!("{text}");
     } else if args.csv {
         print!("{}", to_csv(&curves));
     } else {

@@ -29,6 +29,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     result
 }
 
+pub mod energy;
 pub mod gantt;
 pub mod json;
 pub mod summary;
