@@ -4,6 +4,10 @@
 //! joint ([`joint_power`], eq. 7), the robot's input power under a regeneration model
 //! ([`total_power`]), the holding power at a pose ([`holding_power`]) and the energy of a
 //! sampled motion by trapezoidal quadrature of eq. 8 ([`motion_energy`], [`EnergyByRegen`]).
+//!
+//! [`MotionPower`] is the one per-sample loop of a sampled motion (RNEA → eq. 7 per joint →
+//! eq. 8 by [`EnergyIntegrator`], the one trapezoidal rule): [`motion_energy`], the trajectory
+//! export (`trajectory::export::evaluate`) and `cellc dynamics` all run it.
 
 use std::fmt;
 
@@ -106,6 +110,71 @@ impl EnergyIntegrator {
     }
 }
 
+/// The total power of one sample under `regen`, from the `[full, bus, none]` totals that
+/// [`EnergyIntegrator::push`] returns.
+pub fn pick(totals: [f64; 3], regen: Regeneration) -> f64 {
+    match regen {
+        Regeneration::Full => totals[0],
+        Regeneration::Bus => totals[1],
+        Regeneration::None => totals[2],
+    }
+}
+
+/// A sampled motion, one sample at a time: joint torques by RNEA, each motor's power (eq. 7)
+/// and the running energy under every regeneration model (eq. 8, trapezoidal rule). Feed the
+/// samples in time order with [`MotionPower::push`]; after each, [`MotionPower::torques`] and
+/// [`MotionPower::powers`] hold that sample's values.
+#[derive(Debug, Clone)]
+pub struct MotionPower {
+    tau: Vec<f64>,
+    power: Vec<f64>,
+    integ: EnergyIntegrator,
+}
+
+impl MotionPower {
+    /// An empty motion for a robot of `dof` joints.
+    pub fn new(dof: usize) -> Self {
+        MotionPower {
+            tau: vec![0.0; dof],
+            power: vec![0.0; dof],
+            integ: EnergyIntegrator::new(),
+        }
+    }
+
+    /// Adds the sample at time `t` (s) with positions, velocities and accelerations (each of
+    /// length dof). Returns its total powers `[full, bus, none]`, W (see [`pick`]).
+    pub fn push(
+        &mut self,
+        m: &RobotModel,
+        d: &mut Data,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> [f64; 3] {
+        dynamics::rnea(m, d, q, qd, qdd, &mut self.tau);
+        for (((pi, j), &ti), &vi) in self.power.iter_mut().zip(&m.joints).zip(&self.tau).zip(qd) {
+            *pi = joint_power(&j.drive, ti, vi);
+        }
+        self.integ.push(t, &self.power)
+    }
+
+    /// The last sample's joint torques, N·m (N for prismatic joints).
+    pub fn torques(&self) -> &[f64] {
+        &self.tau
+    }
+
+    /// The last sample's joint powers, W.
+    pub fn powers(&self) -> &[f64] {
+        &self.power
+    }
+
+    /// The energy so far, J.
+    pub fn energy(&self) -> EnergyByRegen {
+        self.integ.energy()
+    }
+}
+
 /// Why a sampled motion could not be integrated.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MotionError {
@@ -159,9 +228,7 @@ pub fn motion_energy(
     qdd: &[Vec<f64>],
 ) -> Result<EnergyByRegen, MotionError> {
     let n = m.dof();
-    let mut tau = vec![0.0; n];
-    let mut p = vec![0.0; n];
-    let mut integ = EnergyIntegrator::new();
+    let mut motion = MotionPower::new(n);
     let mut prev = f64::NEG_INFINITY;
     for (k, (((&tk, qk), qdk), qddk)) in t.iter().zip(q).zip(qd).zip(qdd).enumerate() {
         for row in [qk, qdk, qddk] {
@@ -177,11 +244,7 @@ pub fn motion_energy(
             return Err(MotionError::Time { sample: k });
         }
         prev = tk;
-        dynamics::rnea(m, d, qk, qdk, qddk, &mut tau);
-        for (((pi, j), &ti), &vi) in p.iter_mut().zip(&m.joints).zip(&tau).zip(qdk) {
-            *pi = joint_power(&j.drive, ti, vi);
-        }
-        integ.push(tk, &p);
+        motion.push(m, d, tk, qk, qdk, qddk);
     }
-    Ok(integ.energy())
+    Ok(motion.energy())
 }

@@ -11,8 +11,8 @@ use std::path::PathBuf;
 
 use super::{CliError, CmdResult};
 use crate::diagnostic::Diagnostic;
-use crate::dynamics::{self, Data, RobotModel};
-use crate::energy::{self, EnergyByRegen, EnergyIntegrator};
+use crate::dynamics::{Data, RobotModel};
+use crate::energy::{self, EnergyByRegen, MotionPower};
 use crate::model::Regeneration;
 
 /// Arguments of `cellc dynamics`.
@@ -96,9 +96,7 @@ pub fn evaluate_csv(
     let width = 1 + 3 * n;
     let mut data = Data::new(model);
     let mut row = vec![0.0; width];
-    let mut tau = vec![0.0; n];
-    let mut p = vec![0.0; n];
-    let mut integ = EnergyIntegrator::new();
+    let mut motion = MotionPower::new(n);
     let mut csv = String::from("t");
     for prefix in ["tau", "p"] {
         for i in 1..=n {
@@ -153,18 +151,9 @@ pub fn evaluate_csv(
         }
         let (q, rest) = row[1..].split_at(n);
         let (qd, qdd) = rest.split_at(n);
-        dynamics::rnea(model, &mut data, q, qd, qdd, &mut tau);
-        for (((pi, j), &ti), &vi) in p.iter_mut().zip(&model.joints).zip(&tau).zip(qd) {
-            *pi = energy::joint_power(&j.drive, ti, vi);
-        }
-        let totals = integ.push(t, &p);
-        let total = match regen {
-            Regeneration::Full => totals[0],
-            Regeneration::Bus => totals[1],
-            Regeneration::None => totals[2],
-        };
+        let total = energy::pick(motion.push(model, &mut data, t, q, qd, qdd), regen);
         let _ = write!(csv, "{t:?}");
-        for v in tau.iter().chain(&p) {
+        for v in motion.torques().iter().chain(motion.powers()) {
             let _ = write!(csv, ",{v:?}");
         }
         let _ = writeln!(csv, ",{total:?}");
@@ -175,7 +164,7 @@ pub fn evaluate_csv(
     }
     Ok(Evaluation {
         csv,
-        energy: integ.energy(),
+        energy: motion.energy(),
         samples,
         span: (first, last),
     })

@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::dynamics::{self, RobotModel};
-use crate::energy::{self, EnergyByRegen};
+use crate::energy::{self, EnergyByRegen, MotionPower};
 use crate::model::Regeneration;
 
 use super::Reference;
@@ -75,41 +75,23 @@ pub struct Table {
 /// Torques, power and energy of `motion` on `robot`; `regeneration` selects the `p_total`
 /// column.
 pub fn evaluate(robot: &RobotModel, motion: Sampled, regeneration: Regeneration) -> Table {
-    let dof = robot.dof();
     let mut data = dynamics::Data::new(robot);
     let mut tau_all = Vec::with_capacity(motion.t.len());
     let mut p_total = Vec::with_capacity(motion.t.len());
-    let mut powers = vec![0.0; dof];
-    let mut energy = EnergyByRegen::default();
-    let mut prev: Option<(f64, [f64; 3])> = None;
+    let mut power = MotionPower::new(robot.dof());
     for k in 0..motion.t.len() {
-        let mut tau = vec![0.0; dof];
-        dynamics::rnea(
+        let totals = power.push(
             robot,
             &mut data,
+            motion.t[k],
             &motion.q[k],
             &motion.qd[k],
             &motion.qdd[k],
-            &mut tau,
         );
-        for j in 0..dof {
-            powers[j] = energy::joint_power(&robot.joints[j].drive, tau[j], motion.qd[k][j]);
-        }
-        let now = [
-            energy::total_power(&powers, Regeneration::Full),
-            energy::total_power(&powers, Regeneration::Bus),
-            energy::total_power(&powers, Regeneration::None),
-        ];
-        if let Some((t_prev, p_prev)) = prev {
-            let h = motion.t[k] - t_prev;
-            energy.full += 0.5 * h * (p_prev[0] + now[0]);
-            energy.bus += 0.5 * h * (p_prev[1] + now[1]);
-            energy.none += 0.5 * h * (p_prev[2] + now[2]);
-        }
-        prev = Some((motion.t[k], now));
-        p_total.push(energy::total_power(&powers, regeneration));
-        tau_all.push(tau);
+        p_total.push(energy::pick(totals, regeneration));
+        tau_all.push(power.torques().to_vec());
     }
+    let energy = power.energy();
     Table {
         motion,
         tau: tau_all,
