@@ -33,6 +33,7 @@ pub mod format;
 pub mod lower;
 pub mod milp;
 pub mod model;
+pub(crate) mod numcsv;
 pub mod report;
 pub mod scaling;
 pub mod schedule;

@@ -2,9 +2,10 @@
 //! motor power of a sampled motion, and its energy under each regeneration model.
 //!
 //! In: a cell file (for the robot model), a CSV of rows `t, q1..qn, qd1..qdn, qdd1..qddn` in SI
-//! units (one header line allowed). Out: rows `t, tau1..taun, p1..pn, p_total` (p_total under
-//! the cell's regeneration setting) to `--output` or stdout, and the energy by trapezoidal
-//! quadrature under `full`, `bus` and `none` (to stdout, or stderr when the rows go to stdout).
+//! units (one header line, blank lines and `#` comments allowed; read by `numcsv`). Out: rows
+//! `t, tau1..taun, p1..pn, p_total` (p_total under the cell's regeneration setting) to
+//! `--output` or stdout, and the energy by trapezoidal quadrature under `full`, `bus` and `none`
+//! (to stdout, or stderr when the rows go to stdout).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -14,6 +15,7 @@ use crate::diagnostic::Diagnostic;
 use crate::dynamics::{Data, RobotModel};
 use crate::energy::{self, EnergyByRegen, MotionPower};
 use crate::model::Regeneration;
+use crate::numcsv::NumCsvError;
 
 /// Arguments of `cellc dynamics`.
 #[derive(Debug, clap::Args)]
@@ -70,6 +72,37 @@ pub enum CsvError {
     /// No data rows.
     #[error("the motion file has no data rows")]
     Empty,
+    /// Text the CSV reader cannot split into fields.
+    #[error("line {line}: {message}")]
+    Syntax {
+        /// Line number.
+        line: usize,
+        /// The reader's message.
+        message: String,
+    },
+}
+
+impl CsvError {
+    /// The error of the shared numeric CSV reader, for a robot of `dof` joints.
+    fn from_numcsv(e: NumCsvError, dof: usize) -> CsvError {
+        match e {
+            NumCsvError::Width {
+                line,
+                expected,
+                found,
+                ..
+            } => CsvError::Columns {
+                line,
+                expected,
+                found,
+                dof,
+            },
+            NumCsvError::Number {
+                line, column, text, ..
+            } => CsvError::Number { line, column, text },
+            NumCsvError::Syntax { line, message } => CsvError::Syntax { line, message },
+        }
+    }
 }
 
 /// The result of evaluating a motion.
@@ -95,7 +128,6 @@ pub fn evaluate_csv(
     let n = model.dof();
     let width = 1 + 3 * n;
     let mut data = Data::new(model);
-    let mut row = vec![0.0; width];
     let mut motion = MotionPower::new(n);
     let mut csv = String::from("t");
     for prefix in ["tau", "p"] {
@@ -104,52 +136,20 @@ pub fn evaluate_csv(
         }
     }
     csv.push_str(",p_total\n");
+    let rows = crate::numcsv::rows(text, width).map_err(|e| CsvError::from_numcsv(e, n))?;
     let mut samples = 0;
-    let mut header_seen = false;
     let mut first = 0.0;
     let mut last = f64::NEG_INFINITY;
-    for (k, raw) in text.lines().enumerate() {
-        let line = k + 1;
-        let trimmed = raw.trim();
-        if trimmed.is_empty() {
-            continue;
-        }
-        let cells: Vec<&str> = trimmed.split(',').map(str::trim).collect();
-        let numeric = cells.first().is_some_and(|c| c.parse::<f64>().is_ok());
-        if samples == 0 && !header_seen && !numeric {
-            // One header line, before the first data row.
-            header_seen = true;
-            continue;
-        }
-        if cells.len() != width {
-            return Err(CsvError::Columns {
-                line,
-                expected: width,
-                found: cells.len(),
-                dof: n,
-            });
-        }
-        for (c, (slot, cell)) in row.iter_mut().zip(&cells).enumerate() {
-            match cell.parse::<f64>() {
-                Ok(v) if v.is_finite() => *slot = v,
-                _ => {
-                    return Err(CsvError::Number {
-                        line,
-                        column: c + 1,
-                        text: cell.to_string(),
-                    });
-                }
-            }
-        }
-        let t = row[0];
+    for row in rows {
+        let t = row.values[0];
         if t <= last {
-            return Err(CsvError::Time { line });
+            return Err(CsvError::Time { line: row.line });
         }
         last = t;
         if samples == 0 {
             first = t;
         }
-        let (q, rest) = row[1..].split_at(n);
+        let (q, rest) = row.values[1..].split_at(n);
         let (qd, qdd) = rest.split_at(n);
         let total = energy::pick(motion.push(model, &mut data, t, q, qd, qdd), regen);
         let _ = write!(csv, "{t:?}");

@@ -5,12 +5,13 @@
 //! `T0` = last time minus first, derivatives from the not-a-knot cubic spline through the
 //! samples in time. Format: one sample per line, fields separated by commas (spaces around them
 //! are ignored); blank lines and lines starting with `#` are skipped; a first non-comment line
-//! that is not numeric is a header. At least two samples; times strictly increasing. Errors
-//! carry the 1-based line number.
+//! whose first field is not a number is a header, of any width (read by `numcsv`). At least two
+//! samples; times strictly increasing. Errors carry the 1-based line number.
 
 use std::path::Path;
 
 use super::{ErrorKind, Reference};
+use crate::numcsv::NumCsvError;
 
 /// Reads and parses the samples file `path` (written as `written` in the cell).
 pub fn load(
@@ -40,81 +41,28 @@ pub fn parse(
         line,
         message,
     };
-    let mut tau: Vec<f64> = Vec::new();
-    let mut q: Vec<Vec<f64>> = Vec::new();
-    let mut seen_data_or_header = false;
-    for (k, raw) in text.lines().enumerate() {
-        let line_no = k + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let numeric = fields.iter().all(|f| f.parse::<f64>().is_ok());
-        if !seen_data_or_header && !numeric {
-            // A header line: only check its width.
-            seen_data_or_header = true;
-            if fields.len() != dof + 1 {
-                return Err(err(
-                    Some(line_no),
-                    format!(
-                        "the header has {} columns, expected {} (t and {dof} joints)",
-                        fields.len(),
-                        dof + 1
-                    ),
-                ));
-            }
-            continue;
-        }
-        seen_data_or_header = true;
-        if fields.len() != dof + 1 {
-            return Err(err(
-                Some(line_no),
-                format!(
-                    "{} values on this line, expected {} (t and {dof} joints)",
-                    fields.len(),
-                    dof + 1
-                ),
-            ));
-        }
-        let mut values = Vec::with_capacity(dof + 1);
-        for (c, f) in fields.iter().enumerate() {
-            let column = if c == 0 {
-                "t".to_string()
-            } else {
-                format!("q{c}")
-            };
-            match f.parse::<f64>() {
-                Ok(v) if v.is_finite() => values.push(v),
-                Ok(_) => {
-                    return Err(err(
-                        Some(line_no),
-                        format!("column {column} is not a finite number: `{f}`"),
-                    ));
-                }
-                Err(_) => {
-                    return Err(err(
-                        Some(line_no),
-                        format!("column {column} is not a number: `{f}`"),
-                    ));
-                }
-            }
-        }
-        let t = values[0] * time_scale;
+    let rows = crate::numcsv::rows(text, dof + 1).map_err(|e| {
+        let (line, message) = csv_message(&e, dof);
+        err(Some(line), message)
+    })?;
+    let mut tau: Vec<f64> = Vec::with_capacity(rows.len());
+    let mut q: Vec<Vec<f64>> = Vec::with_capacity(rows.len());
+    for row in rows {
+        let t = row.values[0] * time_scale;
         if let Some(&prev) = tau.last()
             && t <= prev
         {
             return Err(err(
-                Some(line_no),
+                Some(row.line),
                 format!(
                     "time {} is not after the previous sample's {}",
-                    values[0],
+                    row.values[0],
                     prev / time_scale
                 ),
             ));
         }
         tau.push(t);
-        q.push(values[1..].iter().map(|v| v * joint_scale).collect());
+        q.push(row.values[1..].iter().map(|v| v * joint_scale).collect());
     }
     if tau.len() < 2 {
         return Err(err(
@@ -123,6 +71,39 @@ pub fn parse(
         ));
     }
     Reference::from_samples(&tau, &q).map_err(|e| err(None, e.to_string()))
+}
+
+/// The line and the message of a CSV problem in a samples file of `dof` joints.
+fn csv_message(e: &NumCsvError, dof: usize) -> (usize, String) {
+    match e {
+        NumCsvError::Width {
+            line,
+            expected,
+            found,
+        } => (
+            *line,
+            format!("{found} values on this line, expected {expected} (t and {dof} joints)"),
+        ),
+        NumCsvError::Number {
+            line,
+            column,
+            text,
+            parses,
+        } => {
+            let name = if *column == 1 {
+                "t".to_string()
+            } else {
+                format!("q{}", column - 1)
+            };
+            let what = if *parses {
+                "a finite number"
+            } else {
+                "a number"
+            };
+            (*line, format!("column {name} is not {what}: `{text}`"))
+        }
+        NumCsvError::Syntax { line, message } => (*line, message.clone()),
+    }
 }
 
 #[cfg(test)]
