@@ -35,39 +35,9 @@
 
 use super::spline::CubicSpline;
 use super::toppra::{Problem, Row};
+use crate::dynamics::PathCoefficients;
 
 pub use crate::dynamics::JointBounds;
-
-/// Path-projected torque coefficients at one grid point, one entry per joint:
-/// `tau_j = a_j s̈ + b_j ṡ² + c_j ṡ + d_j`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Projected {
-    /// Coefficient of `s̈`.
-    pub a: Vec<f64>,
-    /// Coefficient of `ṡ²`.
-    pub b: Vec<f64>,
-    /// Coefficient of `ṡ` (viscous friction).
-    pub c: Vec<f64>,
-    /// Constant: gravity plus Coulomb friction for `ṡ > 0`.
-    pub d: Vec<f64>,
-    /// The Coulomb part of `d`. At the two rest points (`ṡ = 0`) friction may be anything
-    /// between 0 (sign(0) = 0, as RNEA reports a standstill) and its moving value, so the rows
-    /// there hold for both.
-    pub coulomb: Vec<f64>,
-}
-
-impl Projected {
-    /// Zero coefficients for `dof` joints.
-    pub fn new(dof: usize) -> Projected {
-        Projected {
-            a: vec![0.0; dof],
-            b: vec![0.0; dof],
-            c: vec![0.0; dof],
-            d: vec![0.0; dof],
-            coulomb: vec![0.0; dof],
-        }
-    }
-}
 
 /// How the viscous term `C sqrt(x)` is bounded on the side of a limit that needs an upper
 /// bound of `C sqrt(x)` (see the module documentation).
@@ -91,7 +61,9 @@ pub struct PathSamples {
     /// Second derivatives per grid point.
     pub ddq: Vec<Vec<f64>>,
     /// Torque coefficients per grid point, when torque limits apply.
-    pub torque: Option<Vec<Projected>>,
+    /// (`dynamics::project`'s coefficients; its Coulomb term is the moving value, `sign(0) = 0`
+    /// at the rest points, where the rows below hold for both.)
+    pub torque: Option<Vec<PathCoefficients>>,
 }
 
 impl PathSamples {
@@ -254,7 +226,9 @@ pub fn fill_problem(
                     f_hi = f_hi.max(0.0);
                     f_lo = f_lo.min(0.0);
                 }
-                let (dh, dl) = (p.d[j] - f_end + f_hi, p.d[j] - f_end + f_lo);
+                // (g + coulomb) − coulomb, in the order the TOPP-RA rows have always used.
+                let d = p.g[j] + p.coulomb[j];
+                let (dh, dl) = (d - f_end + f_hi, d - f_end + f_lo);
                 // Row on (u, x_end); at the far end x_end = x + 2 delta u.
                 let shift = if end == i { 0.0 } else { 2.0 * delta };
                 let hi_row = Row {

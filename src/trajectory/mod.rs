@@ -31,7 +31,7 @@ use crate::diagnostic::Diagnostic;
 use crate::dynamics::{self, RobotModel};
 use crate::model::{Cell, OpId, OperationKind, Path};
 
-use constraints::{JointBounds, PathSamples, Projected, Viscous};
+use constraints::{JointBounds, PathSamples, Viscous};
 use spline::{CubicSpline, SplineError};
 use toppra::{Problem, Profile, ToppError, Workspace};
 
@@ -503,15 +503,7 @@ pub fn path_samples(
                 &path.ddq[i],
                 &mut coeffs,
             );
-            let mut p = Projected::new(dof);
-            for j in 0..dof {
-                p.a[j] = coeffs.a[j];
-                p.b[j] = coeffs.b[j];
-                p.c[j] = coeffs.c[j];
-                p.d[j] = coeffs.g[j] + coeffs.coulomb[j];
-                p.coulomb[j] = coeffs.coulomb[j];
-            }
-            out.push(p);
+            out.push(coeffs.clone());
         }
         path.torque = Some(out);
     }
