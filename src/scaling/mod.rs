@@ -232,40 +232,55 @@ impl OperationScaling {
     /// least value of the runs that cover it (interpolated linearly in t_f). Increasing
     /// durations.
     pub fn dynamic_curve(&self) -> (Vec<f64>, Vec<f64>) {
-        let runs: Vec<(Vec<f64>, Vec<f64>)> = self
-            .models()
+        merge_runs(&self.runs())
+    }
+
+    /// Every run's energy function `(durations, values)`, whole range first.
+    fn runs(&self) -> Vec<(Vec<f64>, Vec<f64>)> {
+        self.models()
             .map(|m| {
                 let mut data = DpData::new(m);
                 (m.durations(), dp::energy_function(m, &mut data, false))
             })
-            .collect();
-        merge_runs(&runs)
+            .collect()
     }
 
     /// The run whose energy function is least at `duration` (the coarsest on ties), as used by
     /// [`dynamic_curve`](Self::dynamic_curve) — the whole-range run outside every refinement —
     /// with its layers kept for the traceback ([`dp::best_profile`]).
     pub fn run_at(&self, duration: f64) -> (&DpModel, DpData) {
-        let mut best: Option<(&DpModel, DpData, f64)> = None;
-        for m in self.models() {
-            let d = m.durations();
+        self.run_kept(&self.runs(), duration)
+    }
+
+    /// [`run_at`](Self::run_at) from the runs' energy functions at hand: only the chosen run
+    /// is run again, with its layers kept.
+    fn run_kept(&self, runs: &[(Vec<f64>, Vec<f64>)], duration: f64) -> (&DpModel, DpData) {
+        let mut best: Option<(&DpModel, f64)> = None;
+        for (m, (d, v)) in self.models().zip(runs) {
             if d.last().is_none_or(|&top| duration > top * (1.0 + 1e-12)) {
                 continue;
             }
-            let mut data = DpData::new(m);
-            let e = interp_at(&d, &dp::energy_function(m, &mut data, true), duration);
-            if best.as_ref().is_none_or(|b| e < b.2) {
-                best = Some((m, data, e));
+            let e = interp_at(d, v, duration);
+            if best.is_none_or(|b| e < b.1) {
+                best = Some((m, e));
             }
         }
-        match best {
-            Some((m, data, _)) => (m, data),
-            None => {
-                let mut data = DpData::new(&self.dp);
-                dp::forward(&self.dp, &mut data, true);
-                (&self.dp, data)
-            }
-        }
+        let m = best.map_or(&self.dp, |b| b.0);
+        let mut data = DpData::new(m);
+        dp::forward(m, &mut data, true);
+        (m, data)
+    }
+
+    /// What a trace at `duration` needs, with every run computed once: the duration of the
+    /// motion the energy function stands for ([`motion_duration`](Self::motion_duration)), the
+    /// run its value comes from (layers kept) and the end pose's holding power.
+    pub fn trace_run(&self, duration: f64) -> (f64, &DpModel, DpData, f64) {
+        let runs = self.runs();
+        let (ts, vs) = merge_runs(&runs);
+        let hold = self.holding_powers().1;
+        let motion = motion_at(&ts, &vs, hold, duration);
+        let (m, data) = self.run_kept(&runs, motion);
+        (motion, m, data, hold)
     }
 
     /// Holding power at the reference's start and end poses, W.
@@ -294,20 +309,7 @@ impl OperationScaling {
     /// ([`finish_then_hold`]).
     pub fn motion_duration(&self, duration: f64) -> f64 {
         let (ts, vs) = self.dynamic_curve();
-        let hold = self.holding_powers().1;
-        let i = ts.partition_point(|&t| t <= duration * (1.0 + 1e-12));
-        let own = interp_at(&ts, &vs, duration);
-        let (ts, vs) = (&ts[..i], &vs[..i]);
-        let best = ts
-            .iter()
-            .zip(vs)
-            .filter(|&(_, v)| v.is_finite())
-            .map(|(&t, &v)| (t, v + hold * (duration - t)))
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        match best {
-            Some((t, v)) if v < own => t,
-            _ => duration,
-        }
+        motion_at(&ts, &vs, self.holding_powers().1, duration)
     }
 
     /// The baselines around a DP result at `durations`.
@@ -360,6 +362,18 @@ pub fn finish_then_hold(durations: &[f64], values: &[f64], hold: f64) -> (Vec<f6
         }
     }
     (out, motion)
+}
+
+/// The motion duration of [`finish_then_hold`] at any `duration` (not only a point of
+/// `durations`): the same scan over the points up to it, with `duration` itself last.
+fn motion_at(durations: &[f64], values: &[f64], hold: f64, duration: f64) -> f64 {
+    let i = durations.partition_point(|&t| t <= duration * (1.0 + 1e-12));
+    let mut ts = durations[..i].to_vec();
+    let mut vs = values[..i].to_vec();
+    ts.push(duration);
+    vs.push(interp_at(durations, values, duration));
+    let (_, motion) = finish_then_hold(&ts, &vs, hold);
+    motion.last().copied().unwrap_or(duration)
 }
 
 /// `values` at `t` on increasing `durations`, linear in between; `INFINITY` outside or next to

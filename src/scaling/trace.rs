@@ -94,10 +94,9 @@ pub fn trace(
         Strategy::Dynamic => {
             // The motion the energy function stands for (it may end early and hold), from the
             // run the function takes its value from there.
-            let motion = s.motion_duration(duration);
-            let (run, data) = s.run_at(motion);
+            let (motion, run, data, hold) = s.trace_run(duration);
             let p = dp::best_profile(run, &data, motion)?;
-            let e = p.dp_energy + s.holding_powers().1 * (duration - p.duration).max(0.0);
+            let e = p.dp_energy + hold * (duration - p.duration).max(0.0);
             (p, e)
         }
         Strategy::Linear => {
