@@ -425,3 +425,35 @@ fn arc_steps_are_the_energy_of_their_trajectory() {
         );
     }
 }
+
+/// A DP step has one u; the reference's q0'' and torque coefficients change inside it (at the
+/// TOPP-RA grid points and the spline's knots), so limits checked only at the step's two nodes
+/// let a traced trajectory exceed them in between (ur.swing at 1.02·T0 reached 100.2 % of the
+/// shoulder's acceleration limit). Every transition is now checked at every path sample inside
+/// its step; the traced trajectories, resampled at 0.25 ms and recomputed, keep every velocity,
+/// acceleration and torque limit to the 0.05 % `cellc trajectory` marks.
+#[test]
+fn traced_trajectories_keep_every_limit_inside_their_steps() {
+    let file = "tests/cells/exact-paths.cell";
+    for op in ["ur.swing", "strong.heave"] {
+        let s = scaling(file, op, 200, Regeneration::Bus, DpGrid::default());
+        for f in [1.02, 1.1, 1.3] {
+            let tr = trace::trace(&s, f * s.dp.t0, Strategy::Dynamic, 2.5e-4).expect("trace");
+            let peaks = cellc::trajectory::export::peaks(&tr.table);
+            for (joint, p) in s.robot.joints.iter().zip(&peaks) {
+                let l = &joint.limits;
+                for (what, peak, limit) in [
+                    ("velocity", p[0], l.velocity),
+                    ("acceleration", p[1], l.acceleration),
+                    ("torque", p[2], l.torque),
+                ] {
+                    assert!(
+                        peak <= limit * (1.0 + 5e-4),
+                        "{op} at {f} T0: {} {what} {peak} over its limit {limit}",
+                        joint.name
+                    );
+                }
+            }
+        }
+    }
+}

@@ -413,6 +413,9 @@ pub struct DpModel {
     pub vnu: Vec<f64>,
     /// Admissible u interval per (node, virtual row), from all joint limits.
     uint: Vec<(f64, f64)>,
+    /// Per step and joint, which limits can bind inside the step (bits: velocity 1,
+    /// acceleration 2, torque 4): [`DpModel::inside_masks`].
+    inside: Vec<u8>,
     /// Sources of each target grid point l: `sources[l]` lists (virtual row, transition).
     sources: Vec<Vec<(usize, Pair)>>,
     /// Cost of every transition of `sources` per step, J (`INFINITY` where it breaks a limit):
@@ -662,6 +665,36 @@ fn admits_row(r: &JointRow, b: &JointBounds, nu: f64, u: f64) -> bool {
     (r.dq * nu).abs() <= b.velocity
         && within(r.dq, r.ddq * nu * nu, b.acceleration)
         && within(r.a, (r.b * nu + r.c) * nu + r.d, b.torque)
+}
+
+/// One joint's limits among those in a mask (bits: velocity 1, acceleration 2, torque 4), the
+/// others infinite, for [`admits_row`]'s test at β = ν² (and ν) without branches.
+#[derive(Clone, Copy)]
+struct InsideLimits {
+    vel2: f64,
+    acc: f64,
+    trq: f64,
+}
+
+impl InsideLimits {
+    fn new(b: &JointBounds, mask: u8) -> InsideLimits {
+        let pick = |bit: u8, v: f64| if mask & bit != 0 { v } else { f64::INFINITY };
+        InsideLimits {
+            vel2: pick(1, b.velocity * b.velocity),
+            acc: pick(2, b.acceleration),
+            trq: pick(4, b.torque),
+        }
+    }
+
+    /// `|q0'|² β ≤ v²`, eq. (4) and eq. (5), with [`admits_row`]'s slack.
+    #[inline(always)]
+    fn admit(&self, r: &JointRow, beta: f64, nu: f64, u: f64) -> bool {
+        let slack = 1e-9 * (1.0 + u.abs());
+        let vel = r.dq * r.dq * beta <= self.vel2;
+        let acc = (r.dq * u + r.ddq * beta).abs() <= self.acc + slack * r.dq.abs();
+        let trq = (r.a * u + r.b * beta + r.c * nu + r.d).abs() <= self.trq + slack * r.a.abs();
+        vel & acc & trq
+    }
 }
 
 /// [`admits_row`] for every joint.
@@ -937,6 +970,7 @@ impl DpModel {
             frac_rows: fr,
             vnu,
             uint,
+            inside: Vec::new(),
             sources: Vec::new(),
             step_costs: Vec::new(),
             cost_start: Vec::new(),
@@ -945,6 +979,7 @@ impl DpModel {
             arcs: Vec::new(),
             arc_start: Vec::new(),
         };
+        model.inside = model.inside_masks();
         model.sources = (0..n_nu).map(|l| model.sources_of(l * fr)).collect();
         (model.step_costs, model.cost_start) = model.cost_table();
         model.lin = model.linear_table();
@@ -960,6 +995,7 @@ impl DpModel {
         let mut table = Vec::new();
         let mut start = Vec::with_capacity(self.grid.n_tau * n_nu + 1);
         let (mut geo, mut idx, mut out) = (Vec::new(), Vec::new(), Vec::new());
+        let mut ok = Vec::new();
         for k in 0..self.grid.n_tau {
             for l in 0..n_nu {
                 start.push(table.len() as u32);
@@ -971,11 +1007,12 @@ impl DpModel {
                 geo.clear();
                 idx.clear();
                 for (i, &(r, p)) in self.sources[l].iter().enumerate() {
-                    if p.shift < self.grid.n_t && self.feasible(k, r, l * fr, p.geo.u) {
+                    if p.shift < self.grid.n_t && self.feasible_at_nodes(k, r, l * fr, p.geo.u) {
                         geo.push(p.geo);
                         idx.push(i);
                     }
                 }
+                self.retain_inside(k, &mut geo, &mut idx, &mut ok);
                 out.resize(geo.len(), 0.0);
                 self.costs(k, &geo, &mut out);
                 for (&i, &c) in idx.iter().zip(&out) {
@@ -1193,7 +1230,8 @@ impl DpModel {
     fn transition_to(&self, k: usize, nu0: f64, nu1: f64, end: (f64, f64)) -> Option<Geometry> {
         let g = Geometry::new(self.delta, nu0, nu1)?;
         let start = self.u_interval_at(k, nu0);
-        (admits(start, g.u) && admits(end, g.u)).then_some(g)
+        (admits(start, g.u) && admits(end, g.u) && self.keeps_limits_inside(k, nu0, g.u))
+            .then_some(g)
     }
 
     /// The admissible u at node k (0..=N_τ) with velocity ν, from every joint's limits.
@@ -1236,8 +1274,124 @@ impl DpModel {
     /// Whether step k from virtual row `r0` to virtual row `r1` keeps every limit.
     #[inline]
     fn feasible(&self, k: usize, r0: usize, r1: usize, u: f64) -> bool {
+        self.feasible_at_nodes(k, r0, r1, u) && self.keeps_limits_inside(k, self.vnu[r0], u)
+    }
+
+    /// [`feasible`](Self::feasible) at the two nodes only.
+    fn feasible_at_nodes(&self, k: usize, r0: usize, r1: usize, u: f64) -> bool {
         let n = self.vnu.len();
         admits(self.uint[k * n + r0], u) && admits(self.uint[(k + 1) * n + r1], u)
+    }
+
+    /// Keeps the pairs of step k (with their indices `idx`) that keep every limit inside the
+    /// step: [`keeps_limits_inside`](Self::keeps_limits_inside) for a whole batch, one sample
+    /// and joint at a time across the pairs (a loop the compiler vectorises).
+    fn retain_inside(
+        &self,
+        k: usize,
+        geo: &mut Vec<Geometry>,
+        idx: &mut Vec<usize>,
+        ok: &mut Vec<bool>,
+    ) {
+        let dof = self.dof;
+        let mask = &self.inside[k * dof..(k + 1) * dof];
+        if mask.iter().all(|&m| m == 0) || geo.is_empty() {
+            return;
+        }
+        let samples = &*self.samples;
+        let tk = k as f64 * self.delta;
+        let (b0, u): (Vec<f64>, Vec<f64>) = geo.iter().map(|g| (g.nu0 * g.nu0, g.u)).unzip();
+        let (mut beta, mut nu) = (vec![0.0; geo.len()], vec![0.0; geo.len()]);
+        ok.clear();
+        ok.resize(geo.len(), true);
+        for p in samples.step_pieces(k) {
+            for s in p.first..=p.first + p.cells {
+                let x2 = 2.0 * (samples.tau[s] - tk);
+                for (((bt, n), &b), &u) in beta.iter_mut().zip(&mut nu).zip(&b0).zip(&u) {
+                    *bt = (b + x2 * u).max(0.0);
+                    *n = bt.sqrt();
+                }
+                let rows = samples.sample(s).iter().zip(&self.bounds).zip(mask);
+                for ((r, b), &m) in rows.filter(|(_, m)| **m != 0) {
+                    let lim = InsideLimits::new(b, m);
+                    let pairs = ok.iter_mut().zip(&beta).zip(&nu).zip(&u);
+                    for (((o, &bt), &n), &u) in pairs {
+                        *o &= lim.admit(r, bt, n, u);
+                    }
+                }
+            }
+        }
+        let mut w = 0;
+        for i in 0..geo.len() {
+            if ok[i] {
+                geo[w] = geo[i];
+                idx[w] = idx[i];
+                w += 1;
+            }
+        }
+        geo.truncate(w);
+        idx.truncate(w);
+    }
+
+    /// Whether the constant-u motion of step k from ν = `nu0` keeps every limit at the path
+    /// samples inside the step (sub-samples and both sides of every breakpoint; the nodes are
+    /// checked by the caller): ν² is linear in τ there, `ν_s² = ν0² + 2u(τ_s − τ_k)` (eq. 14).
+    fn keeps_limits_inside(&self, k: usize, nu0: f64, u: f64) -> bool {
+        let dof = self.dof;
+        let Some(mask) = self.inside.get(k * dof..(k + 1) * dof) else {
+            return true;
+        };
+        if mask.iter().all(|&m| m == 0) {
+            return true;
+        }
+        let samples = &*self.samples;
+        let (b0, tk) = (nu0 * nu0, k as f64 * self.delta);
+        samples.step_pieces(k).iter().all(|p| {
+            (p.first..=p.first + p.cells).all(|s| {
+                let beta = (b0 + 2.0 * u * (samples.tau[s] - tk)).max(0.0);
+                let rows = samples.sample(s).iter().zip(&self.bounds).zip(mask);
+                rows.filter(|(_, m)| **m != 0)
+                    .all(|((r, b), &m)| InsideLimits::new(b, m).admit(r, beta, beta.sqrt(), u))
+            })
+        })
+    }
+
+    /// Per step and joint, whether any of its limits can bind inside the step
+    /// ([`keeps_limits_inside`](Self::keeps_limits_inside) skips the joints that cannot): with
+    /// ν ≤ 1 and |u| at most the largest admissible |u| at the step's nodes (never more than
+    /// 1/(2Δ), as ν² changes by at most 1 over a step), a limit above `|q0'|`, `|q0'| U +
+    /// |q0''|` or `|a| U + |b| + |c| + |d|` at every sample inside the step cannot bind.
+    fn inside_masks(&self) -> Vec<u8> {
+        let (dof, n) = (self.dof, self.vnu.len());
+        let samples = &*self.samples;
+        let mut out = vec![0u8; self.grid.n_tau * dof];
+        for k in 0..self.grid.n_tau {
+            let mut big = 0.5 / self.delta;
+            let ends = self.uint[k * n..(k + 2) * n].iter();
+            let reach = ends
+                .filter(|iv| iv.0 <= iv.1)
+                .fold(0.0f64, |m, iv| m.max(iv.0.abs()).max(iv.1.abs()));
+            big = big.min(reach);
+            for p in samples.step_pieces(k) {
+                for s in p.first..=p.first + p.cells {
+                    let rows = samples.sample(s).iter().zip(&self.bounds);
+                    for (j, (r, b)) in rows.enumerate() {
+                        let m = &mut out[k * dof + j];
+                        if r.dq.abs() > b.velocity {
+                            *m |= 1;
+                        }
+                        if r.dq.abs() * big + r.ddq.abs() > b.acceleration {
+                            *m |= 2;
+                        }
+                        let t = r.a.abs() * big + r.b.abs() + r.c.abs() + r.d.abs();
+                        if t > b.torque {
+                            *m |= 4;
+                        }
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// J_k on virtual row `r` at fractional lateness position `pos` (grid units), from a layer
