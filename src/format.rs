@@ -68,11 +68,21 @@ fn collect(p: Pair<Rule>, depth: usize, info: &mut Info) {
             | Rule::move_op
             | Rule::hold_op
             | Rule::given_op
+            | Rule::cyclic_robot
+            | Rule::cyclic_modes
+            | Rule::cyclic_mode
+            | Rule::stay
+            | Rule::travel
+            | Rule::travel_path
+            | Rule::lag
+            | Rule::compatible
+            | Rule::alt_pair
+            | Rule::collision
     );
     if statement {
         info.starts.insert(span.start(), depth);
         let has_block = match rule {
-            Rule::cell_block | Rule::task => true,
+            Rule::cell_block | Rule::task | Rule::cyclic_robot | Rule::compatible => true,
             Rule::robot => p
                 .clone()
                 .into_inner()
@@ -148,7 +158,10 @@ fn tokenize<'a>(text: &'a str, info: &Info) -> Vec<Token<'a>> {
                 j += 1;
             }
             (j, Kind::Word)
-        } else if ["<=", ">=", ".."].iter().any(|p| text[i..].starts_with(p)) {
+        } else if ["<=", ">=", "..", "->"]
+            .iter()
+            .any(|p| text[i..].starts_with(p))
+        {
             (i + 2, Kind::Punct)
         } else {
             let len = text[i..].chars().next().map_or(1, |ch| ch.len_utf8());

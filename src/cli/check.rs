@@ -1,8 +1,8 @@
 //! `cellc check FILE...`: parse and lower each file, print a short summary of each valid cell.
 //!
 //! In: paths. Out: on stdout one summary per valid cell (robots with joint counts, operations
-//! per robot, zones, precedences, the cycle bound); diagnostics on stderr; exit 1 if any file
-//! is invalid.
+//! per robot, zones, precedences, the cycle bound; for a cyclic cell its robots, activities,
+//! lags and collisions); diagnostics on stderr; exit 1 if any file is invalid.
 
 use super::out;
 use super::{CliError, CmdResult};
@@ -20,8 +20,13 @@ pub struct Args {
 pub fn run(args: &Args) -> CmdResult {
     let mut failed = Vec::new();
     for path in &args.files {
-        match super::load_cell(path) {
-            Ok(cell) => out::print(&cell_summary(&cell))?,
+        let summary = if crate::lower::is_cyclic(path) {
+            super::import::cyclic_summary(path)
+        } else {
+            super::load_cell(path).map(|cell| cell_summary(&cell))
+        };
+        match summary {
+            Ok(text) => out::print(&text)?,
             Err(e @ (CliError::Diagnostics { .. } | CliError::Message(_))) => failed.push(e),
             Err(e) => return Err(e),
         }

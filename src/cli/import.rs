@@ -1,5 +1,7 @@
 //! The public datasets on the command line: `cellc solve FILE.xml [--instance N | --all]
 //! [--json]` solves the instances of a dataset (`dataset.xsd`) and prints one row per instance.
+//! A cyclic `.cell` file (`robot NAME: cyclic { … }`, docs/language.md) is solved the same way,
+//! as a dataset of one instance; `cellc check` prints its summary ([`cyclic_summary`]).
 //!
 //! The table shows the true energy per cycle (the checker's, from the exact energy functions),
 //! the MILP's objective (PWL energies), its best bound, the status, the gap and the solve time;
@@ -27,18 +29,97 @@ pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
 pub const SCHEMA: &str = "cellc-benchmark/1";
 
 /// True when `path` names an XML dataset.
-pub fn is_dataset(path: &Path) -> bool {
+pub fn is_xml(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
 }
 
-/// Reads and parses a dataset file.
+/// True when `path` names an XML dataset or a cyclic `.cell` file.
+pub fn is_dataset(path: &Path) -> bool {
+    is_xml(path) || crate::lower::is_cyclic(path)
+}
+
+/// Reads and parses a dataset file, or lowers a cyclic `.cell` file as a dataset of one
+/// instance.
 pub fn load_dataset(path: &Path) -> Result<Dataset, CliError> {
+    if !is_xml(path) {
+        return match crate::lower::load_any(path)? {
+            crate::lower::AnyCell::Cyclic(cell, sources) => Ok(Dataset {
+                name: None,
+                desc: None,
+                instances: vec![cell],
+                sources,
+            }),
+            crate::lower::AnyCell::Ordinary(..) => Err(CliError::message(format!(
+                "{} is not a cyclic cell",
+                path.display()
+            ))),
+        };
+    }
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::message(format!("cannot read {}: {e}", path.display())))?;
     parse_dataset(&path.display().to_string(), text)
         .map_err(|e| CliError::diagnostics(&e.sources, &e.diagnostics))
+}
+
+/// The summary `cellc check` prints for a cyclic `.cell` file.
+pub fn cyclic_summary(path: &Path) -> Result<String, CliError> {
+    let data = load_dataset(path)?;
+    let mut s = String::new();
+    for c in &data.instances {
+        let count = |f: fn(&crate::model::cyclic::CyclicRobot) -> usize| -> usize {
+            c.robots.iter().map(f).sum()
+        };
+        let pairs: usize = c.compatibility.iter().map(Vec::len).sum();
+        let _ = writeln!(
+            s,
+            "{}: cyclic cell \"{}\" is valid: {}, {} ({}, {}), period {} s, {}, {} ({}), {}",
+            path.display(),
+            crate::report::printable(&c.name),
+            plural(c.robots.len(), "robot"),
+            plural(count(|r| r.statics.len() + r.dynamics.len()), "activity"),
+            plural(count(|r| r.statics.len()), "stay"),
+            plural(count(|r| r.dynamics.len()), "move"),
+            c.cycle,
+            plural(c.lags.len(), "time lag"),
+            plural(c.compatibility.len(), "compatible group"),
+            plural(pairs, "pair"),
+            plural(c.collisions.len(), "collision"),
+        );
+        for r in &c.robots {
+            let modes: Vec<&str> = r.modes.iter().map(|m| m.name.as_str()).collect();
+            let _ = writeln!(
+                s,
+                "  robot {}  modes {}; {} ({}), {} ({}); last {}",
+                r.name,
+                modes.join(", "),
+                plural(r.statics.len(), "stay"),
+                plural(
+                    r.statics.iter().map(|a| a.locations.len()).sum(),
+                    "location"
+                ),
+                plural(r.dynamics.len(), "move"),
+                plural(
+                    r.dynamics.iter().map(|a| a.movements.len()).sum(),
+                    "movement"
+                ),
+                r.statics
+                    .get(r.last)
+                    .and_then(|a| a.name.clone())
+                    .unwrap_or_default(),
+            );
+        }
+    }
+    Ok(s)
+}
+
+fn plural(n: usize, one: &str) -> String {
+    let many = match one {
+        "activity" => "activities".to_string(),
+        _ => format!("{one}s"),
+    };
+    crate::report::plural(n, one, &many)
 }
 
 /// The instances `--instance N` / `--all` select (all by default).

@@ -24,6 +24,7 @@ pub mod dynamics;
 pub mod energy;
 pub mod fmt;
 pub mod import;
+pub mod import_cell;
 pub mod orders;
 pub mod out;
 pub mod outdir;
@@ -74,6 +75,8 @@ enum Command {
     Solve(solve::Args),
     /// Total energy against cycle time for the three scalings (paper Fig. 5).
     Sweep(sweep::Args),
+    /// Write the instances of a benchmark dataset (.xml) as cyclic .cell files.
+    Import(import_cell::Args),
 }
 
 /// Why a command failed: data until `main` prints it (its `Display` is the text for stderr).
@@ -282,6 +285,7 @@ pub fn main() -> ExitCode {
         Command::Compile(a) => compile::run(a),
         Command::Solve(a) => solve::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Import(a) => import_cell::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

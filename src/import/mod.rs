@@ -23,6 +23,7 @@ use crate::model::cyclic::{ActRef, Collision, CyclicCell, CyclicRobot, ModeRef, 
 use crate::span::{FileId, SourceMap, Span};
 
 mod robot;
+pub mod write;
 
 /// A parsed dataset: its instances and the source they were read from.
 #[derive(Debug, Clone)]

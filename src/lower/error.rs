@@ -310,6 +310,8 @@ pub enum Error {
         /// The cycle's other precedences.
         others: Vec<Span>,
     },
+    /// An error of a cyclic cell (`src/lower/cyclic.rs`).
+    Cyclic(super::cyclic::Issue),
 }
 
 /// Worth knowing about a cell that lowers.
@@ -620,6 +622,7 @@ impl Error {
             Error::EmptyDurationRange { .. } => "empty-duration-range",
             Error::ContradictoryDurations { .. } => "contradictory-durations",
             Error::PrecedenceCycle { .. } => "precedence-cycle",
+            Error::Cyclic(issue) => issue.kind(),
         }
     }
 
@@ -691,6 +694,7 @@ impl Error {
             | Error::EmptyDurationRange { .. }
             | Error::ContradictoryDurations { .. }
             | Error::PrecedenceCycle { .. } => self.model_diagnostic(),
+            Error::Cyclic(issue) => issue.to_diagnostic(),
         }
     }
 

@@ -7,8 +7,10 @@
 //!
 //! Submodules: [`error`] (what lowering reports, as data, and the one place that turns it into
 //! diagnostics), `values` (literals and units), `robot` (robots), `task` (tasks and
-//! operations), `order` (precedences and cycle detection).
+//! operations), `order` (precedences and cycle detection), [`cyclic`] (cyclic cells, to
+//! [`model::cyclic::CyclicCell`]; read through [`load_any`]).
 
+pub mod cyclic;
 pub mod error;
 mod order;
 mod robot;
@@ -76,33 +78,68 @@ pub type Loaded = Result<(Cell, Vec<Warning>), Failed>;
 
 /// Reads, parses and lowers the cell file at `path` (and its includes).
 ///
-/// Returns the cell and its warnings, or every source read so far with the errors.
+/// Returns the cell and its warnings, or every source read so far with the errors. A cyclic
+/// cell is an error here ([`cyclic::Issue::NotHere`]); [`load_any`] reads both kinds.
 pub fn load_file(path: &Path) -> Loaded {
-    let mut loader = Loader::default();
-    let written = path.to_string_lossy().into_owned();
-    loader.load(&written, path.to_path_buf(), None, 0);
-    let Loader {
-        sources,
-        mut sink,
-        items,
-        ..
-    } = loader;
-    if sink.has_errors() {
-        return Err(failed(sources, sink));
-    }
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "cell".to_string());
-    let cell = lower_items(&items, sources, stem, &mut sink);
-    finish(cell, sink)
+    let (loader, stem) = read_file(path);
+    ordinary(loader, stem)
 }
 
 /// Parses and lowers one in-memory source named `name`; its includes and the files it names
 /// are read from disk relative to `name`'s directory. Used by tests and tools.
 pub fn load_str(name: &str, text: &str) -> Loaded {
+    let (loader, stem) = read_str(name, text);
+    ordinary(loader, stem)
+}
+
+/// A lowered cell of either kind.
+#[derive(Debug)]
+pub enum AnyCell {
+    /// A cell of robots with physical models, tasks and operations, and its warnings.
+    Ordinary(Cell, Vec<Warning>),
+    /// A cyclic cell (`robot NAME: cyclic { … }`) and its sources.
+    Cyclic(model::cyclic::CyclicCell, SourceMap),
+}
+
+/// Reads, parses and lowers the cell file at `path`, ordinary or cyclic.
+pub fn load_any(path: &Path) -> Result<AnyCell, Failed> {
+    let (loader, stem) = read_file(path);
+    either(loader, stem)
+}
+
+/// [`load_any`] of an in-memory source named `name`.
+pub fn load_any_str(name: &str, text: &str) -> Result<AnyCell, Failed> {
+    let (loader, stem) = read_str(name, text);
+    either(loader, stem)
+}
+
+/// Whether the cell file at `path` (with its includes) is a cyclic cell. A file that cannot be
+/// read or parsed is not (its loader reports why).
+pub fn is_cyclic(path: &Path) -> bool {
+    let (loader, _) = read_file(path);
+    !loader.sink.has_errors() && cyclic::cyclic_span(&loader.items).is_some()
+}
+
+fn stem_of(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "cell".to_string())
+}
+
+fn read_file(path: &Path) -> (Loader, String) {
+    let mut loader = Loader::default();
+    let written = path.to_string_lossy().into_owned();
+    loader.load(&written, path.to_path_buf(), None, 0);
+    (loader, stem_of(path))
+}
+
+fn read_str(name: &str, text: &str) -> (Loader, String) {
     let mut loader = Loader::default();
     loader.load_text(name, PathBuf::from(name), text.to_string(), 0);
+    (loader, stem_of(Path::new(name)))
+}
+
+fn ordinary(loader: Loader, stem: String) -> Loaded {
     let Loader {
         sources,
         mut sink,
@@ -112,12 +149,24 @@ pub fn load_str(name: &str, text: &str) -> Loaded {
     if sink.has_errors() {
         return Err(failed(sources, sink));
     }
-    let stem = Path::new(name)
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "cell".to_string());
     let cell = lower_items(&items, sources, stem, &mut sink);
     finish(cell, sink)
+}
+
+fn either(loader: Loader, stem: String) -> Result<AnyCell, Failed> {
+    if loader.sink.has_errors() || cyclic::cyclic_span(&loader.items).is_none() {
+        return ordinary(loader, stem).map(|(c, w)| AnyCell::Ordinary(c, w));
+    }
+    let Loader {
+        sources,
+        mut sink,
+        items,
+        ..
+    } = loader;
+    match cyclic::lower(&items, stem, &mut sink) {
+        Some(cell) if !sink.has_errors() => Ok(AnyCell::Cyclic(cell, sources)),
+        _ => Err(failed(sources, sink)),
+    }
 }
 
 /// Orders diagnostics by where they point (spanless ones first), as a reader meets them.
@@ -343,6 +392,10 @@ fn lower_items(
     let mut settings = Settings::default();
     let mut name = stem;
     let mut cell_span: Option<Span> = None;
+    if let Some(span) = cyclic::cyclic_span(items) {
+        lw.sink
+            .error(Error::Cyclic(cyclic::Issue::NotHere { span }));
+    }
 
     // Pass 1: cell block, zones, robots (so that tasks may refer to later declarations).
     for item in items {

@@ -5,6 +5,7 @@ use super::error::{
     Counted, Duplicated, Error, Expected, FileKind, JointCountBasis, Posed, Warning,
 };
 use super::robot::check_in_limits;
+use super::values::Sink;
 use crate::model::{
     self, DurationBounds, EnergyFunction, OpId, OperationKind, Path, RobotId, TaskId,
 };
@@ -336,39 +337,7 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
             max,
             span,
         } => {
-            let mut out: Vec<(i32, f64)> = Vec::new();
-            let mut spans: Vec<Span> = Vec::new();
-            let mut ok = true;
-            for t in terms {
-                let k: i32 = match &t.power {
-                    None => 0,
-                    Some((s, _)) if s.is_empty() => 1,
-                    Some((s, sp)) => match s.parse::<i32>() {
-                        Ok(k) if (-9..=9).contains(&k) => k,
-                        _ => {
-                            lw.sink.error(Error::ExponentRange { span: *sp });
-                            ok = false;
-                            continue;
-                        }
-                    },
-                };
-                let Some(c) = coefficient(lw, &t.coeff, k) else {
-                    ok = false;
-                    continue;
-                };
-                let c = if t.negative { -c } else { c };
-                if let Some(i) = out.iter().position(|(kk, _)| *kk == k) {
-                    lw.sink.error(Error::Duplicate {
-                        what: Duplicated::PolyTerm(k),
-                        span: t.span,
-                        first: spans[i],
-                    });
-                    ok = false;
-                    continue;
-                }
-                out.push((k, c));
-                spans.push(t.span);
-            }
+            let (mut out, mut ok) = poly_terms(lw.sink, terms);
             let lo = lw.sink.scalar(min, Quantity::Time);
             let lo = lw.sink.positive(lo, min.span, "the shortest duration");
             let hi = lw.sink.scalar(max, Quantity::Time);
@@ -389,6 +358,45 @@ fn energy(lw: &mut Lower, e: &ast::EnergySpec) -> Option<EnergyFunction> {
             (ok && non_negative_energy(lw, &f, *span)).then_some(f)
         }
     }
+}
+
+/// The terms `c_k d^k` of a polynomial energy function, in the order written, and whether all
+/// lowered: each exponent in -9..=9 and used once, each coefficient of unit `J*s^-k`.
+pub(super) fn poly_terms(sink: &mut Sink, terms: &[ast::PolyTerm]) -> (Vec<(i32, f64)>, bool) {
+    let mut out: Vec<(i32, f64)> = Vec::new();
+    let mut spans: Vec<Span> = Vec::new();
+    let mut ok = true;
+    for t in terms {
+        let k: i32 = match &t.power {
+            None => 0,
+            Some((s, _)) if s.is_empty() => 1,
+            Some((s, sp)) => match s.parse::<i32>() {
+                Ok(k) if (-9..=9).contains(&k) => k,
+                _ => {
+                    sink.error(Error::ExponentRange { span: *sp });
+                    ok = false;
+                    continue;
+                }
+            },
+        };
+        let Some(c) = coefficient(sink, &t.coeff, k) else {
+            ok = false;
+            continue;
+        };
+        let c = if t.negative { -c } else { c };
+        if let Some(i) = out.iter().position(|(kk, _)| *kk == k) {
+            sink.error(Error::Duplicate {
+                what: Duplicated::PolyTerm(k),
+                span: t.span,
+                first: spans[i],
+            });
+            ok = false;
+            continue;
+        }
+        out.push((k, c));
+        spans.push(t.span);
+    }
+    (out, ok)
 }
 
 /// Points at which a given polynomial energy function is checked to be finite and >= 0.
@@ -419,21 +427,21 @@ fn non_negative_energy(lw: &mut Lower, f: &EnergyFunction, span: Span) -> bool {
 }
 
 /// The coefficient c_k of `c_k d^k`, whose unit must be energy × time^-k (`J*s^-k`).
-fn coefficient(lw: &mut Lower, c: &ast::Quantity, k: i32) -> Option<f64> {
-    let n = lw.sink.number(&c.number, c.number_span)?;
+fn coefficient(sink: &mut Sink, c: &ast::Quantity, k: i32) -> Option<f64> {
+    let n = sink.number(&c.number, c.number_span)?;
     let kk = i8::try_from(k).unwrap_or(0);
     let want = Dim([1, 2, -2, 0, 0]).times(Dim::TIME.pow(-kk));
     let Some(u) = &c.unit else {
-        lw.sink.error(Error::MissingCoefficientUnit {
+        sink.error(Error::MissingCoefficientUnit {
             k,
             number: c.number.clone(),
             span: c.span,
         });
         return None;
     };
-    let v = lw.sink.unit(u)?;
+    let v = sink.unit(u)?;
     if v.dim != want {
-        lw.sink.error(Error::WrongCoefficientUnit {
+        sink.error(Error::WrongCoefficientUnit {
             k,
             unit: u.text.clone(),
             found: v.dim,
@@ -441,7 +449,7 @@ fn coefficient(lw: &mut Lower, c: &ast::Quantity, k: i32) -> Option<f64> {
         });
         return None;
     }
-    lw.sink.in_si_coefficient(n * v.factor, c, u)
+    sink.in_si_coefficient(n * v.factor, c, u)
 }
 
 fn durations(lw: &mut Lower, clauses: &[ast::DurationClause]) -> Option<DurationBounds> {

@@ -28,6 +28,14 @@ pub enum Item {
     Task(Task),
     /// `precedence a.x after b.y [+ lag]`.
     Precedence(PrecedenceDecl),
+    /// `robot name: cyclic { … }`: a robot of a cyclic cell.
+    CyclicRobot(CyclicRobot),
+    /// `lag a.x -> b.y length [height h]`.
+    Lag(LagDecl),
+    /// `compatible { a.x at p, b.y at q … }`.
+    Compatible(CompatibleDecl),
+    /// `collision a.x at p, b.y at q -> r`.
+    Collision(CollisionDecl),
 }
 
 /// `include "path"`.
@@ -401,6 +409,164 @@ pub struct PrecedenceDecl {
     pub after: Node,
     /// What must finish first.
     pub deps: Vec<Dep>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A whole number as written: `id 3`, `height -1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Integer {
+    /// The digits (with an optional sign).
+    pub text: String,
+    /// Where.
+    pub span: Span,
+}
+
+/// `robot name: cyclic { standstill { … } stay … move … }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CyclicRobot {
+    /// The robot's name.
+    pub name: Ident,
+    /// Body items in order.
+    pub items: Vec<CyclicItem>,
+    /// The whole declaration.
+    pub span: Span,
+}
+
+/// An item of a cyclic robot's body.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CyclicItem {
+    /// `standstill { mode after t [at p] … }`.
+    Modes(Vec<CyclicMode>, Span),
+    /// `stay name …`: a static activity.
+    Stay(Stay),
+    /// `move name from -> to { … }`: a dynamic activity.
+    Move(Travel),
+}
+
+/// A power-saving mode of a cyclic robot: `brakes after 2 s [at 247 W]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CyclicMode {
+    /// Its name.
+    pub name: Ident,
+    /// `id N`, if written.
+    pub id: Option<Integer>,
+    /// Minimal idle time.
+    pub after: Quantity,
+    /// Power where a location gives none.
+    pub power: Option<Quantity>,
+    /// The whole entry.
+    pub span: Span,
+}
+
+/// `stay name [id N] min [.. max] at place, … [last]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stay {
+    /// Its name.
+    pub name: Ident,
+    /// `id N`, if written.
+    pub id: Option<Integer>,
+    /// Shortest duration.
+    pub min: Quantity,
+    /// Longest duration (`None`: the shortest).
+    pub max: Option<Quantity>,
+    /// Alternative locations.
+    pub places: Vec<Place>,
+    /// `last`, if written.
+    pub last: Option<Span>,
+    /// The whole activity.
+    pub span: Span,
+}
+
+/// A location: `p0 [id N] [(mode power, …)]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Place {
+    /// The point (pose) name.
+    pub point: Ident,
+    /// `id N`, if written.
+    pub id: Option<Integer>,
+    /// Power per mode at this location.
+    pub powers: Vec<(Ident, Quantity)>,
+    /// The whole location.
+    pub span: Span,
+}
+
+/// `move name [id N] from -> to { paths }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Travel {
+    /// Its name.
+    pub name: Ident,
+    /// `id N`, if written.
+    pub id: Option<Integer>,
+    /// The stay it leaves.
+    pub from: Ident,
+    /// The stay it enters.
+    pub to: Ident,
+    /// Alternative movements.
+    pub paths: Vec<TravelPath>,
+    /// The whole activity.
+    pub span: Span,
+}
+
+/// `p0 -> p1 [id N] energy … for a .. b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TravelPath {
+    /// The point it leaves.
+    pub from: Ident,
+    /// The point it enters.
+    pub to: Ident,
+    /// `id N`, if written.
+    pub id: Option<Integer>,
+    /// Its energy function (a polynomial with its duration range).
+    pub energy: EnergySpec,
+    /// The whole movement.
+    pub span: Span,
+}
+
+/// `lag a.x -> b.y length [height h]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LagDecl {
+    /// The earlier activity.
+    pub from: Node,
+    /// The later activity.
+    pub to: Node,
+    /// Length.
+    pub length: Quantity,
+    /// Height, if written.
+    pub height: Option<Integer>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// A location or movement of an activity: `a.x at p` or `a.x at p -> q`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AltRef {
+    /// The activity.
+    pub node: Node,
+    /// The location's point, or the point the movement leaves.
+    pub point: Ident,
+    /// The point the movement enters (`None`: a location).
+    pub to: Option<Ident>,
+    /// The whole reference.
+    pub span: Span,
+}
+
+/// `compatible { a.x at p, b.y at q … }`: the location pairs of one hand-over.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompatibleDecl {
+    /// The pairs, each with its span.
+    pub pairs: Vec<(AltRef, AltRef, Span)>,
+    /// The whole item.
+    pub span: Span,
+}
+
+/// `collision a, b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CollisionDecl {
+    /// One alternative.
+    pub a: AltRef,
+    /// The other.
+    pub b: AltRef,
     /// The whole item.
     pub span: Span,
 }

@@ -21,6 +21,8 @@ mod generated {
 }
 pub use generated::{CellParser, Rule};
 
+mod cyclic;
+
 /// What a grammar rule is called in error messages (an exhaustive match, so that a new rule
 /// cannot be forgotten).
 pub fn rule_name(rule: Rule) -> &'static str {
@@ -122,6 +124,34 @@ pub fn rule_name(rule: Rule) -> &'static str {
         Rule::kw_duration => "`duration`",
         Rule::kw_precedence => "`precedence`",
         Rule::kw_home => "`home`",
+        Rule::cyclic_robot => "a cyclic robot",
+        Rule::cyclic_item => "`standstill`, `stay` or `move`",
+        Rule::cyclic_modes => "`standstill`",
+        Rule::cyclic_mode => "a power-saving mode such as `brakes after 2 s at 40 W`",
+        Rule::stay => "`stay`",
+        Rule::stay_time => "a duration such as `2 s` or `0 s .. 30 s`",
+        Rule::place => "a location (a point name)",
+        Rule::place_power => "`(`",
+        Rule::mode_power => "a mode and its power such as `brakes 80 W`",
+        Rule::last => "`last`",
+        Rule::travel => "`move`",
+        Rule::travel_path => "a movement such as `p0 -> p1 energy 10 J for 1 s .. 2 s`",
+        Rule::id_clause => "`id`",
+        Rule::lag => "a time lag",
+        Rule::compatible => "`compatible`",
+        Rule::alt_pair => "a pair `a.x at p, b.y at q`",
+        Rule::collision => "a collision",
+        Rule::alt_ref => {
+            "a location `robot.activity at point` or a movement `robot.activity at p -> q`"
+        }
+        Rule::kw_cyclic => "`cyclic`",
+        Rule::kw_stay => "`stay`",
+        Rule::kw_last => "`last`",
+        Rule::kw_id => "`id`",
+        Rule::kw_lag => "`lag`",
+        Rule::kw_height => "`height`",
+        Rule::kw_compatible => "`compatible`",
+        Rule::kw_collision => "`collision`",
     }
 }
 
@@ -162,6 +192,14 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_duration
             | Rule::kw_precedence
             | Rule::kw_home
+            | Rule::kw_cyclic
+            | Rule::kw_stay
+            | Rule::kw_last
+            | Rule::kw_id
+            | Rule::kw_lag
+            | Rule::kw_height
+            | Rule::kw_compatible
+            | Rule::kw_collision
     )
 }
 
@@ -197,6 +235,18 @@ fn is_container(rule: Rule) -> bool {
             | Rule::cycle_setting
             | Rule::table_point
             | Rule::poly_term
+            | Rule::cyclic_robot
+            | Rule::cyclic_modes
+            | Rule::cyclic_mode
+            | Rule::stay
+            | Rule::place
+            | Rule::travel
+            | Rule::travel_path
+            | Rule::lag
+            | Rule::compatible
+            | Rule::alt_pair
+            | Rule::collision
+            | Rule::alt_ref
     )
 }
 
@@ -238,6 +288,10 @@ const LINE_WORDS: &[&str] = &[
     "velocity",
     "acceleration",
     "torque",
+    "stay",
+    "lag",
+    "compatible",
+    "collision",
 ];
 
 /// Keywords that may start what a rule stands for (for closest-keyword hints).
@@ -246,7 +300,8 @@ fn keywords_of(rule: Rule) -> &'static [&'static str] {
         Rule::file | Rule::item => &["include", "cell", "robot", "zone", "task", "precedence"],
         Rule::operation => &["move", "hold", "op"],
         Rule::op_clause => &["in", "duration"],
-        Rule::robot_source | Rule::builtin_source => &["urdf", "dh"],
+        Rule::robot_source | Rule::builtin_source => &["urdf", "dh", "cyclic"],
+        Rule::cyclic_item => &["standstill", "stay", "move"],
         _ => &[],
     }
 }
@@ -490,6 +545,38 @@ impl Builder {
                 let after = self.node(self.next(&mut it, span)?)?;
                 let deps = it.map(|d| self.dep(d)).collect::<PResult<Vec<_>>>()?;
                 Ok(Item::Precedence(PrecedenceDecl { after, deps, span }))
+            }
+            Rule::cyclic_robot => self.cyclic_robot(p).map(Item::CyclicRobot),
+            Rule::lag => {
+                let mut it = self.kids(p);
+                let from = self.node(self.next(&mut it, span)?)?;
+                let to = self.node(self.next(&mut it, span)?)?;
+                let length = self.quantity(self.next(&mut it, span)?)?;
+                let height = it.next().map(|h| self.integer(h));
+                Ok(Item::Lag(LagDecl {
+                    from,
+                    to,
+                    length,
+                    height,
+                    span,
+                }))
+            }
+            Rule::compatible => {
+                let mut pairs = Vec::new();
+                for pair in self.kids(p) {
+                    let ps = self.span(&pair);
+                    let mut it = self.kids(pair);
+                    let a = self.alt_ref(self.next(&mut it, ps)?)?;
+                    let b = self.alt_ref(self.next(&mut it, ps)?)?;
+                    pairs.push((a, b, ps));
+                }
+                Ok(Item::Compatible(CompatibleDecl { pairs, span }))
+            }
+            Rule::collision => {
+                let mut it = self.kids(p);
+                let a = self.alt_ref(self.next(&mut it, span)?)?;
+                let b = self.alt_ref(self.next(&mut it, span)?)?;
+                Ok(Item::Collision(CollisionDecl { a, b, span }))
             }
             _ => Err(self.unexpected(&p)),
         }
