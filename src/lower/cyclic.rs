@@ -612,6 +612,7 @@ fn robot(c: &mut Cyc, r: &ast::CyclicRobot) {
     }
     let index = c.robots.len();
     let name = r.name.name.clone();
+    let errors = c.sink.errors.len();
     let modes = modes(c, r);
     let mut names = Names::default();
     let mut declared: HashMap<String, Span> = HashMap::new();
@@ -711,7 +712,11 @@ fn robot(c: &mut Cyc, r: &ast::CyclicRobot) {
             });
         }
     }
-    flow(c, &statics, &dynamics, &stays);
+    if c.sink.errors.len() == errors {
+        // Only on a robot that lowered whole: a movement dropped for an error elsewhere would
+        // strand its locations.
+        flow(c, &statics, &dynamics, &stays);
+    }
     c.robot_index.insert(name.clone(), index);
     c.names.push(names);
     c.robots.push(CyclicRobot {
