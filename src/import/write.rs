@@ -16,7 +16,7 @@
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
-use crate::model::cyclic::{ActRef, CyclicCell, ModeRef};
+use crate::model::cyclic::{ActRef, CyclicCell, CyclicRobot, ModeRef};
 
 /// Why a cell cannot be written.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -94,7 +94,7 @@ fn names(cell: &CyclicCell) -> (Vec<String>, Vec<Vec<String>>) {
 }
 
 /// The order a robot's activities are written in.
-fn order(robot: &crate::model::cyclic::CyclicRobot, r: usize) -> Vec<ActRef> {
+fn order(robot: &CyclicRobot, r: usize) -> Vec<ActRef> {
     let mut acts: Vec<(u32, ActRef)> = robot
         .statics
         .iter()
@@ -212,67 +212,8 @@ pub fn to_cell(cell: &CyclicCell, origin: &Origin) -> Result<String, WriteError>
         let _ = writeln!(out, "    }}");
         for a in order(robot, r) {
             match a {
-                ActRef::Static(_, i) => {
-                    let s = &robot.statics[i];
-                    comment(&mut out, "    ", &[s.name.as_deref(), s.desc.as_deref()]);
-                    let _ = write!(out, "    stay a{}{} {} s", s.id, id(s.id, position), s.min);
-                    if s.max != s.min {
-                        let _ = write!(out, " .. {} s", s.max);
-                    }
-                    out.push_str(" at ");
-                    for (l, loc) in s.locations.iter().enumerate() {
-                        if l > 0 {
-                            out.push_str(", ");
-                        }
-                        let _ = write!(out, "p{}{}", loc.point, id(loc.id, l));
-                        let own: Vec<String> = robot
-                            .modes
-                            .iter()
-                            .enumerate()
-                            .filter_map(|(k, m)| {
-                                let p = loc.power.get(k).copied().flatten()?;
-                                (Some(p) != m.power).then(|| format!("{} {p} W", modes[r][k]))
-                            })
-                            .collect();
-                        if !own.is_empty() {
-                            let _ = write!(out, " ({})", own.join(", "));
-                        }
-                    }
-                    if robot.last == i {
-                        out.push_str(" last");
-                    }
-                    out.push('\n');
-                }
-                ActRef::Dynamic(_, i) => {
-                    let d = &robot.dynamics[i];
-                    comment(&mut out, "    ", &[d.name.as_deref(), d.desc.as_deref()]);
-                    let _ = writeln!(
-                        out,
-                        "    move a{}{} a{} -> a{} {{",
-                        d.id,
-                        id(d.id, position),
-                        robot.statics[d.from].id,
-                        robot.statics[d.to].id
-                    );
-                    for (k, m) in d.movements.iter().enumerate() {
-                        let from = robot.statics[d.from].locations[m.from_loc].point;
-                        let to = robot.statics[d.to].locations[m.to_loc].point;
-                        let label = cell.mode_label(ModeRef::Movement {
-                            robot: r,
-                            act: i,
-                            mov: k,
-                        });
-                        let _ = writeln!(
-                            out,
-                            "        p{from} -> p{to}{} energy {} for {} s .. {} s",
-                            id(m.id, k),
-                            polynomial(&m.energy, &label)?,
-                            m.min,
-                            m.max
-                        );
-                    }
-                    let _ = writeln!(out, "    }}");
-                }
+                ActRef::Static(_, i) => stay(&mut out, robot, i, position, &modes[r]),
+                ActRef::Dynamic(_, i) => travel(&mut out, cell, r, i, position)?,
             }
             position += 1;
         }
@@ -280,6 +221,81 @@ pub fn to_cell(cell: &CyclicCell, origin: &Origin) -> Result<String, WriteError>
     }
     links(&mut out, cell, &robots);
     Ok(out)
+}
+
+/// `stay …` of static activity `i` of `robot`, the `position`-th activity of the cell;
+/// `modes` the names of the robot's modes.
+fn stay(out: &mut String, robot: &CyclicRobot, i: usize, position: usize, modes: &[String]) {
+    let s = &robot.statics[i];
+    comment(out, "    ", &[s.name.as_deref(), s.desc.as_deref()]);
+    let _ = write!(out, "    stay a{}{} {} s", s.id, id(s.id, position), s.min);
+    if s.max != s.min {
+        let _ = write!(out, " .. {} s", s.max);
+    }
+    out.push_str(" at ");
+    for (l, loc) in s.locations.iter().enumerate() {
+        if l > 0 {
+            out.push_str(", ");
+        }
+        let _ = write!(out, "p{}{}", loc.point, id(loc.id, l));
+        // The location's own powers: those that differ from the mode's.
+        let own: Vec<String> = robot
+            .modes
+            .iter()
+            .enumerate()
+            .filter_map(|(k, m)| {
+                let p = loc.power.get(k).copied().flatten()?;
+                (Some(p) != m.power).then(|| format!("{} {p} W", modes[k]))
+            })
+            .collect();
+        if !own.is_empty() {
+            let _ = write!(out, " ({})", own.join(", "));
+        }
+    }
+    if robot.last == i {
+        out.push_str(" last");
+    }
+    out.push('\n');
+}
+
+/// `move … { … }` of dynamic activity `i` of robot `r`.
+fn travel(
+    out: &mut String,
+    cell: &CyclicCell,
+    r: usize,
+    i: usize,
+    position: usize,
+) -> Result<(), WriteError> {
+    let robot = &cell.robots[r];
+    let d = &robot.dynamics[i];
+    comment(out, "    ", &[d.name.as_deref(), d.desc.as_deref()]);
+    let _ = writeln!(
+        out,
+        "    move a{}{} a{} -> a{} {{",
+        d.id,
+        id(d.id, position),
+        robot.statics[d.from].id,
+        robot.statics[d.to].id
+    );
+    for (k, m) in d.movements.iter().enumerate() {
+        let from = robot.statics[d.from].locations[m.from_loc].point;
+        let to = robot.statics[d.to].locations[m.to_loc].point;
+        let label = cell.mode_label(ModeRef::Movement {
+            robot: r,
+            act: i,
+            mov: k,
+        });
+        let _ = writeln!(
+            out,
+            "        p{from} -> p{to}{} energy {} for {} s .. {} s",
+            id(m.id, k),
+            polynomial(&m.energy, &label)?,
+            m.min,
+            m.max
+        );
+    }
+    let _ = writeln!(out, "    }}");
+    Ok(())
 }
 
 /// Lags, compatible pairs and collisions.
@@ -437,28 +453,7 @@ pub fn differences(a: &CyclicCell, b: &CyclicCell) -> Vec<String> {
             modes(&x.modes).join("; "),
             modes(&y.modes).join("; "),
         );
-        let statics = |r: &crate::model::cyclic::CyclicRobot| -> Vec<String> {
-            r.statics
-                .iter()
-                .map(|s| {
-                    let locs: Vec<String> = s
-                        .locations
-                        .iter()
-                        .map(|l| format!("{}@{} {:?}", l.id, l.point, l.power))
-                        .collect();
-                    format!(
-                        "a{} {:?} {:?} [{}, {}] {}",
-                        s.id,
-                        s.name,
-                        s.desc,
-                        s.min,
-                        s.max,
-                        locs.join(" ")
-                    )
-                })
-                .collect()
-        };
-        let (sx, sy) = (statics(x), statics(y));
+        let (sx, sy) = (static_fields(x), static_fields(y));
         eq(
             format!("{p} statics"),
             sx.len().to_string(),
@@ -467,33 +462,7 @@ pub fn differences(a: &CyclicCell, b: &CyclicCell) -> Vec<String> {
         for (i, (u, v)) in sx.iter().zip(&sy).enumerate() {
             eq(format!("{p} static {i}"), u.clone(), v.clone());
         }
-        let dynamics = |r: &crate::model::cyclic::CyclicRobot| -> Vec<String> {
-            r.dynamics
-                .iter()
-                .map(|d| {
-                    let movs: Vec<String> = d
-                        .movements
-                        .iter()
-                        .map(|m| {
-                            format!(
-                                "m{} {}->{} [{}, {}] {:?}",
-                                m.id, m.from_loc, m.to_loc, m.min, m.max, m.energy
-                            )
-                        })
-                        .collect();
-                    format!(
-                        "a{} {:?} {:?} {}->{} {}",
-                        d.id,
-                        d.name,
-                        d.desc,
-                        d.from,
-                        d.to,
-                        movs.join(" ")
-                    )
-                })
-                .collect()
-        };
-        let (dx, dy) = (dynamics(x), dynamics(y));
+        let (dx, dy) = (dynamic_fields(x), dynamic_fields(y));
         eq(
             format!("{p} dynamics"),
             dx.len().to_string(),
@@ -523,6 +492,57 @@ pub fn differences(a: &CyclicCell, b: &CyclicCell) -> Vec<String> {
     };
     eq("collisions".into(), coll(a).join("; "), coll(b).join("; "));
     out
+}
+
+/// A robot's static activities, one line each, for [`differences`].
+fn static_fields(r: &CyclicRobot) -> Vec<String> {
+    r.statics
+        .iter()
+        .map(|s| {
+            let locs: Vec<String> = s
+                .locations
+                .iter()
+                .map(|l| format!("{}@{} {:?}", l.id, l.point, l.power))
+                .collect();
+            format!(
+                "a{} {:?} {:?} [{}, {}] {}",
+                s.id,
+                s.name,
+                s.desc,
+                s.min,
+                s.max,
+                locs.join(" ")
+            )
+        })
+        .collect()
+}
+
+/// A robot's dynamic activities, one line each, for [`differences`].
+fn dynamic_fields(r: &CyclicRobot) -> Vec<String> {
+    r.dynamics
+        .iter()
+        .map(|d| {
+            let movs: Vec<String> = d
+                .movements
+                .iter()
+                .map(|m| {
+                    format!(
+                        "m{} {}->{} [{}, {}] {:?}",
+                        m.id, m.from_loc, m.to_loc, m.min, m.max, m.energy
+                    )
+                })
+                .collect();
+            format!(
+                "a{} {:?} {:?} {}->{} {}",
+                d.id,
+                d.name,
+                d.desc,
+                d.from,
+                d.to,
+                movs.join(" ")
+            )
+        })
+        .collect()
 }
 
 #[cfg(test)]

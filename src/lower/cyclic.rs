@@ -386,6 +386,12 @@ pub fn cyclic_span(items: &[ast::Item]) -> Option<Span> {
     items.iter().find(|i| is_cyclic_item(i)).map(item_span)
 }
 
+/// A move's movements by (from point, to point).
+type Paths = HashMap<(String, String), usize>;
+
+/// A movement's durations and energy terms: `(min, max, [(k, c_k)])`.
+type Poly = (f64, f64, Vec<(i32, f64)>);
+
 /// One robot's names, for references.
 #[derive(Default)]
 struct Names {
@@ -394,7 +400,7 @@ struct Names {
     /// Stay name → (point name → location index).
     places: HashMap<usize, HashMap<String, usize>>,
     /// Move index → ((from point, to point) → movement index).
-    paths: HashMap<usize, HashMap<(String, String), usize>>,
+    paths: HashMap<usize, Paths>,
 }
 
 /// Lowering state.
@@ -614,36 +620,7 @@ fn robot(c: &mut Cyc, r: &ast::CyclicRobot) {
     let name = r.name.name.clone();
     let errors = c.sink.errors.len();
     let modes = modes(c, r);
-    let mut names = Names::default();
-    let mut declared: HashMap<String, Span> = HashMap::new();
-    // Activity names first, so that a move may name a stay written after it.
-    let (mut n_static, mut n_dynamic) = (0, 0);
-    for item in &r.items {
-        let (n, act) = match item {
-            ast::CyclicItem::Stay(s) => {
-                n_static += 1;
-                (&s.name, ActRef::Static(index, n_static - 1))
-            }
-            ast::CyclicItem::Move(m) => {
-                n_dynamic += 1;
-                (&m.name, ActRef::Dynamic(index, n_dynamic - 1))
-            }
-            ast::CyclicItem::Modes(..) => continue,
-        };
-        if let Some(&first) = declared.get(&n.name) {
-            c.sink.error(Error::Duplicate {
-                what: Duplicated::Name {
-                    name: format!("{name}.{}", n.name),
-                    robot: name.clone(),
-                },
-                span: n.span,
-                first,
-            });
-            continue;
-        }
-        declared.insert(n.name.clone(), n.span);
-        names.acts.insert(n.name.clone(), act);
-    }
+    let (mut names, n_static, n_dynamic) = activity_names(c, r, index);
     // Ids in the order the activities are written.
     let aids: Vec<u32> = r
         .items
@@ -681,24 +658,7 @@ fn robot(c: &mut Cyc, r: &ast::CyclicRobot) {
             dynamics.push(act);
         }
     }
-    let last = match last.as_slice() {
-        [(i, _)] => *i,
-        [] => {
-            c.issue(Issue::NoLast {
-                robot: name.clone(),
-                span: r.name.span,
-            });
-            0
-        }
-        [(_, first), (_, second), ..] => {
-            c.issue(Issue::Twice {
-                what: format!("`last` in robot `{name}`"),
-                span: *second,
-                first: *first,
-            });
-            0
-        }
-    };
+    let last = last_stay(c, r, &last);
     for (missing, none) in [
         ("power-saving mode", modes.is_empty()),
         ("stay", n_static == 0),
@@ -728,6 +688,65 @@ fn robot(c: &mut Cyc, r: &ast::CyclicRobot) {
         last,
         span: r.span,
     });
+}
+
+/// A robot's activity names (unique) and where they are; the counts of its stays and moves.
+/// Collected first, so that a move may name a stay written after it.
+fn activity_names(c: &mut Cyc, r: &ast::CyclicRobot, index: usize) -> (Names, usize, usize) {
+    let name = &r.name.name;
+    let mut names = Names::default();
+    let mut declared: HashMap<String, Span> = HashMap::new();
+    let (mut n_static, mut n_dynamic) = (0, 0);
+    for item in &r.items {
+        let (n, act) = match item {
+            ast::CyclicItem::Stay(s) => {
+                n_static += 1;
+                (&s.name, ActRef::Static(index, n_static - 1))
+            }
+            ast::CyclicItem::Move(m) => {
+                n_dynamic += 1;
+                (&m.name, ActRef::Dynamic(index, n_dynamic - 1))
+            }
+            ast::CyclicItem::Modes(..) => continue,
+        };
+        if let Some(&first) = declared.get(&n.name) {
+            c.sink.error(Error::Duplicate {
+                what: Duplicated::Name {
+                    name: format!("{name}.{}", n.name),
+                    robot: name.clone(),
+                },
+                span: n.span,
+                first,
+            });
+            continue;
+        }
+        declared.insert(n.name.clone(), n.span);
+        names.acts.insert(n.name.clone(), act);
+    }
+    (names, n_static, n_dynamic)
+}
+
+/// The index of the stay marked `last` (exactly one).
+fn last_stay(c: &mut Cyc, r: &ast::CyclicRobot, last: &[(usize, Span)]) -> usize {
+    let name = &r.name.name;
+    match last {
+        [(i, _)] => *i,
+        [] => {
+            c.issue(Issue::NoLast {
+                robot: name.clone(),
+                span: r.name.span,
+            });
+            0
+        }
+        [(_, first), (_, second), ..] => {
+            c.issue(Issue::Twice {
+                what: format!("`last` in robot `{name}`"),
+                span: *second,
+                first: *first,
+            });
+            0
+        }
+    }
 }
 
 /// The id of the next activity (`id N` or its position in the cell), unique in the cell.
@@ -903,7 +922,7 @@ fn travel(
     aid: u32,
     names: &Names,
     stays: &[&ast::Stay],
-) -> Option<(DynamicActivity, HashMap<(String, String), usize>)> {
+) -> Option<(DynamicActivity, Paths)> {
     let stay_names: Vec<String> = stays.iter().map(|s| s.name.name.clone()).collect();
     let end = |c: &mut Cyc, n: &ast::Ident| match names.acts.get(&n.name) {
         Some(ActRef::Static(_, i)) => Some(*i),
@@ -976,7 +995,7 @@ fn travel(
 }
 
 /// `Σ c_k d^k for min .. max`: its durations and terms, finite and convex on them.
-fn energy_function(c: &mut Cyc, e: &ast::EnergySpec) -> Option<(f64, f64, Vec<(i32, f64)>)> {
+fn energy_function(c: &mut Cyc, e: &ast::EnergySpec) -> Option<Poly> {
     let ast::EnergySpec::Poly {
         terms,
         min,
