@@ -26,6 +26,10 @@ use cellc::model::cyclic::CyclicCell;
 use cellc::schedule::cyclic::{self, CyclicOptions};
 use cellc::span::Span;
 
+mod common {
+    pub mod replay;
+}
+
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -567,6 +571,10 @@ fn bad_input_is_a_positioned_diagnostic() {
         assert!(rendered.contains(message), "{to}:\n{rendered}");
         points_at(&text, &rendered, &at, needle);
     }
+    // The commands of ordinary cells refuse a cyclic one, at the item that makes it cyclic.
+    let f =
+        cellc::lower::load_file(&root().join("tests/fixtures/cyclic/collision.cell")).unwrap_err();
+    assert_eq!(f.errors[0].kind(), "cyclic-not-here");
     // On the command line: exit 1, the diagnostics on stderr.
     let o = cellc(&["check", "tests/fixtures/cyclic/collision.cell"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
@@ -626,4 +634,53 @@ fn the_docs_examples_lower() {
         let r = cyclic::solve(&c, &CyclicOptions::default()).unwrap();
         assert!(r.check.is_some_and(|c| c.ok()), "{b}");
     }
+}
+
+#[test]
+fn mutants_are_rejected_with_a_position_or_solve_to_finite_numbers() {
+    use cellc::milp::SolveOptions;
+    let opts = CyclicOptions {
+        solver: SolveOptions {
+            time_limit: Some(2.0),
+            ..SolveOptions::default()
+        },
+        ..CyclicOptions::default()
+    };
+    let (mut rejected, mut solved) = (0, 0);
+    for file in [
+        "tests/fixtures/cyclic/collision.cell",
+        "examples/cyclic/bench-hand-over.cell",
+    ] {
+        let text = std::fs::read_to_string(root().join(file)).unwrap();
+        for (what, m) in common::replay::mutants(&text, 240) {
+            let _ = cellc::format::format(&m, Default::default());
+            match load_any_str(file, &m) {
+                Ok(AnyCell::Cyclic(cell, _)) => {
+                    let Ok(r) = cyclic::solve(&cell, &opts) else {
+                        continue;
+                    };
+                    if let Some(c) = &r.check {
+                        assert!(c.energy.is_finite(), "{file}: {what}");
+                        assert!(r.objective.is_finite(), "{file}: {what}");
+                    }
+                    solved += 1;
+                }
+                Ok(AnyCell::Ordinary(..)) => {}
+                Err(f) => {
+                    let d = f.diagnostics();
+                    assert!(
+                        d.iter().any(|d| d.primary.is_some()),
+                        "{file}: {what}: no position: {:?}",
+                        d.iter().map(|d| &d.message).collect::<Vec<_>>()
+                    );
+                    let _ = f.render();
+                    rejected += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        rejected > 50 && solved > 20,
+        "{rejected} rejected, {solved} solved"
+    );
 }
