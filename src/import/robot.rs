@@ -6,11 +6,9 @@ use roxmltree::Node;
 
 use super::{BoxedDiagnostic, Res, Walker, parse_decimal};
 use crate::model::cyclic::{
-    CyclicRobot, DynamicActivity, Location, Movement, PowerMode, StaticActivity,
+    CyclicRobot, DynamicActivity, EnergyFault, Location, Movement, PowerMode, StaticActivity,
+    energy_fault,
 };
-
-/// Samples of an energy function's second derivative checked for convexity.
-const CONVEXITY_SAMPLES: usize = 64;
 
 impl Walker {
     /// A robot; `aids` and `points` collect the instance's activity ids and points (both unique
@@ -433,26 +431,19 @@ impl Walker {
         if terms.is_empty() {
             return Err(self.err(n, "<energy-function> needs at least one <monomial>"));
         }
-        let value = |d: f64| terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>();
-        if !(value(min).is_finite() && value(max).is_finite()) {
-            return Err(self.err(
-                n,
-                format!("the energy function is not finite on [{min}, {max}] s"),
-            ));
-        }
-        let second = |d: f64| {
-            terms
-                .iter()
-                .map(|&(k, c)| c * f64::from(k) * f64::from(k - 1) * d.powi(k - 2))
-                .sum::<f64>()
-        };
-        let bad = (0..=CONVEXITY_SAMPLES)
-            .map(|i| min + (max - min) * i as f64 / CONVEXITY_SAMPLES as f64)
-            .find(|&d| second(d) < -1e-9 * (1.0 + value(d).abs()));
-        if let Some(d) = bad {
-            return Err(self
-                .err(n, format!("the energy function is not convex on [{min}, {max}] s (at {d:.4} s)"))
-                .with_note("cellc's MILP takes a movement's energy as the epigraph of a convex piecewise-linear function"));
+        match energy_fault(&terms, min, max) {
+            None => {}
+            Some(EnergyFault::NotFinite) => {
+                return Err(self.err(
+                    n,
+                    format!("the energy function is not finite on [{min}, {max}] s"),
+                ));
+            }
+            Some(EnergyFault::NotConvex(d)) => {
+                return Err(self
+                    .err(n, format!("the energy function is not convex on [{min}, {max}] s (at {d:.4} s)"))
+                    .with_note("cellc's MILP takes a movement's energy as the epigraph of a convex piecewise-linear function"));
+            }
         }
         Ok(terms)
     }

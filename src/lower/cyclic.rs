@@ -22,15 +22,12 @@ use super::task::poly_terms;
 use super::values::Sink;
 use crate::diagnostic::{Diagnostic, closest};
 use crate::model::cyclic::{
-    ActRef, Collision, CyclicCell, CyclicRobot, DynamicActivity, Location, ModeRef, Movement,
-    PowerMode, StaticActivity, TimeLag,
+    ActRef, Collision, CyclicCell, CyclicRobot, DynamicActivity, EnergyFault, Location, ModeRef,
+    Movement, PowerMode, StaticActivity, TimeLag, energy_fault,
 };
 use crate::span::Span;
 use crate::syntax::ast;
 use crate::units::Quantity;
-
-/// Samples of an energy function's second derivative checked for convexity (as the import).
-const CONVEXITY_SAMPLES: usize = 64;
 
 /// An error of a cyclic cell, as data.
 #[derive(Debug, Clone, PartialEq)]
@@ -1018,23 +1015,16 @@ fn energy_function(c: &mut Cyc, e: &ast::EnergySpec) -> Option<Poly> {
     if !ok {
         return None;
     }
-    let value = |d: f64| terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>();
-    if !(value(lo).is_finite() && value(hi).is_finite()) {
-        c.issue(Issue::NotFinite { span: *span });
-        return None;
-    }
-    let second = |d: f64| {
-        terms
-            .iter()
-            .map(|&(k, c)| c * f64::from(k) * f64::from(k - 1) * d.powi(k - 2))
-            .sum::<f64>()
-    };
-    let bad = (0..=CONVEXITY_SAMPLES)
-        .map(|i| lo + (hi - lo) * i as f64 / CONVEXITY_SAMPLES as f64)
-        .find(|&d| second(d) < -1e-9 * (1.0 + value(d).abs()));
-    if let Some(at) = bad {
-        c.issue(Issue::NotConvex { at, span: *span });
-        return None;
+    match energy_fault(&terms, lo, hi) {
+        None => {}
+        Some(EnergyFault::NotFinite) => {
+            c.issue(Issue::NotFinite { span: *span });
+            return None;
+        }
+        Some(EnergyFault::NotConvex(at)) => {
+            c.issue(Issue::NotConvex { at, span: *span });
+            return None;
+        }
     }
     Some((lo, hi, terms))
 }

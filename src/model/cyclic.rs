@@ -201,6 +201,38 @@ impl Movement {
     }
 }
 
+/// Samples of an energy function's second derivative checked for convexity.
+pub const CONVEXITY_SAMPLES: usize = 64;
+
+/// Why `E(d) = Σ c_k d^k` cannot be a movement's energy function on `[min, max]` (the MILP's
+/// epigraph needs it finite and convex), checked the same way by every front end.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EnergyFault {
+    /// Not finite at `min` or `max`.
+    NotFinite,
+    /// Its second derivative is negative at this duration, s (sampled at
+    /// [`CONVEXITY_SAMPLES`] + 1 evenly spread durations).
+    NotConvex(f64),
+}
+
+/// Checks `terms` (pairs `(k, c_k)`) on `[min, max]`.
+pub fn energy_fault(terms: &[(i32, f64)], min: f64, max: f64) -> Option<EnergyFault> {
+    let value = |d: f64| terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>();
+    if !(value(min).is_finite() && value(max).is_finite()) {
+        return Some(EnergyFault::NotFinite);
+    }
+    let second = |d: f64| {
+        terms
+            .iter()
+            .map(|&(k, c)| c * f64::from(k) * f64::from(k - 1) * d.powi(k - 2))
+            .sum::<f64>()
+    };
+    (0..=CONVEXITY_SAMPLES)
+        .map(|i| min + (max - min) * i as f64 / CONVEXITY_SAMPLES as f64)
+        .find(|&d| second(d) < -1e-9 * (1.0 + value(d).abs()))
+        .map(EnergyFault::NotConvex)
+}
+
 /// A time lag: `s_to − s_from ≥ length − height · cycle` (starts of the two activities).
 #[derive(Debug, Clone)]
 pub struct TimeLag {

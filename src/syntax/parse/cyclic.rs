@@ -21,6 +21,17 @@ impl Builder {
         Ok(self.integer(self.next(&mut it, span)?))
     }
 
+    /// An `id N` next in `it`, if there is one.
+    fn opt_id<'i>(
+        &self,
+        it: &mut std::iter::Peekable<impl Iterator<Item = Pair<'i, Rule>>>,
+    ) -> PResult<Option<Integer>> {
+        match it.next_if(|c| c.as_rule() == Rule::id_clause) {
+            Some(c) => self.id_clause(c).map(Some),
+            None => Ok(None),
+        }
+    }
+
     pub(super) fn alt_ref(&self, p: Pair<Rule>) -> PResult<AltRef> {
         let span = self.span(&p);
         let mut it = self.kids(p);
@@ -62,10 +73,7 @@ impl Builder {
         let span = self.span(&p);
         let mut it = self.kids(p).peekable();
         let name = self.ident(self.next(&mut it, span)?);
-        let id = match it.next_if(|c| c.as_rule() == Rule::id_clause) {
-            Some(c) => Some(self.id_clause(c)?),
-            None => None,
-        };
+        let id = self.opt_id(&mut it)?;
         let after = self.quantity(self.next(&mut it, span)?)?;
         let power = match it.next() {
             Some(q) => Some(self.quantity(q)?),
@@ -84,10 +92,7 @@ impl Builder {
         let span = self.span(&p);
         let mut it = self.kids(p).peekable();
         let name = self.ident(self.next(&mut it, span)?);
-        let id = match it.next_if(|c| c.as_rule() == Rule::id_clause) {
-            Some(c) => Some(self.id_clause(c)?),
-            None => None,
-        };
+        let id = self.opt_id(&mut it)?;
         let time = self.next(&mut it, span)?;
         let ts = self.span(&time);
         let mut ti = time.into_inner();
@@ -149,10 +154,7 @@ impl Builder {
         let span = self.span(&p);
         let mut it = self.kids(p).peekable();
         let name = self.ident(self.next(&mut it, span)?);
-        let id = match it.next_if(|c| c.as_rule() == Rule::id_clause) {
-            Some(c) => Some(self.id_clause(c)?),
-            None => None,
-        };
+        let id = self.opt_id(&mut it)?;
         let from = self.ident(self.next(&mut it, span)?);
         let to = self.ident(self.next(&mut it, span)?);
         let mut paths = Vec::new();
@@ -161,10 +163,7 @@ impl Builder {
             let mut ci = self.kids(c).peekable();
             let pf = self.ident(self.next(&mut ci, cs)?);
             let pt = self.ident(self.next(&mut ci, cs)?);
-            let pid = match ci.next_if(|c| c.as_rule() == Rule::id_clause) {
-                Some(c) => Some(self.id_clause(c)?),
-                None => None,
-            };
+            let pid = self.opt_id(&mut ci)?;
             let energy = self.energy(self.next(&mut ci, cs)?)?;
             paths.push(TravelPath {
                 from: pf,
