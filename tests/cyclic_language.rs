@@ -125,6 +125,7 @@ fn every_fixture_lowers_back_to_its_model_and_optimum() {
                 file: name.clone(),
                 index: k,
                 dataset: Vec::new(),
+                operations: Vec::new(),
             };
             let text = to_cell(cell, &origin).unwrap();
             let back = cyclic_of(&format!("{name}.cell"), &text);
@@ -204,6 +205,8 @@ fn the_example_checks_solves_and_is_canonical() {
     let r = cyclic::solve(&cell, &CyclicOptions::default()).unwrap();
     let check = r.check.unwrap();
     assert!(check.ok(), "{:?}", check.violations);
+    // The figure docs/language.md quotes for it.
+    assert!((check.energy - 1882.34).abs() < 0.005, "{}", check.energy);
     // The compatible pairs hold: the welder picks where the loader put.
     let s = r.schedule.unwrap();
     assert_eq!(s.statics[0][1].location, s.statics[1][1].location);
@@ -337,7 +340,39 @@ fn import_on_the_skoda_instances() {
             stdout(&c),
             stderr(&c)
         );
+        let fm = cellc(&["fmt", "--check", f]);
+        assert_eq!(fm.status.code(), Some(0), "{name}: {}", stderr(&fm));
+        // The operations' names and descriptions are comments above their lags.
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(
+            text.contains("\n// Cooperation1: Rob 560, 570, 580\nlag rob570.a8 -> rob560.a1 4 s\n"),
+            "{text}"
+        );
         same(&optimum(f, None), &optimum(x, Some("0")), name);
+        let _ = std::fs::remove_dir_all(&d);
+    }
+    // The generated datasets: every instance written (each read back by the command itself),
+    // canonical, and valid.
+    for name in ["extra_small_cells", "cells_40act"] {
+        let d = tmp(name);
+        let x = shared.join(format!("{name}.xml"));
+        let o = cellc(&["import", x.to_str().unwrap(), "-o", d.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o));
+        let mut files: Vec<String> = std::fs::read_dir(&d)
+            .unwrap()
+            .map(|e| e.unwrap().path().to_string_lossy().into_owned())
+            .filter(|p| p.ends_with(".cell"))
+            .collect();
+        files.sort();
+        assert_eq!(files.len(), if name == "cells_40act" { 10 } else { 5 });
+        let mut args = vec!["check"];
+        args.extend(files.iter().map(String::as_str));
+        let c = cellc(&args);
+        assert_eq!(c.status.code(), Some(0), "{name}: {}", stderr(&c));
+        for f in &files {
+            let fm = cellc(&["fmt", "--check", f]);
+            assert_eq!(fm.status.code(), Some(0), "{f}: {}", stderr(&fm));
+        }
         let _ = std::fs::remove_dir_all(&d);
     }
 }

@@ -49,6 +49,7 @@ pub fn load_dataset(path: &Path) -> Result<Dataset, CliError> {
                 name: None,
                 desc: None,
                 instances: vec![cell],
+                operations: vec![Vec::new()],
                 sources,
             }),
             crate::lower::AnyCell::Ordinary(..) => Err(CliError::message(format!(

@@ -88,6 +88,7 @@ fn cell_text(data: &crate::import::Dataset, file: &Path, k: usize) -> Result<Str
             .into_iter()
             .flatten()
             .collect(),
+        operations: data.operations.get(k).cloned().unwrap_or_default(),
     };
     let text =
         to_cell(cell, &origin).map_err(|e| CliError::message(format!("instance {k}: {e}")))?;

@@ -34,8 +34,26 @@ pub struct Dataset {
     pub desc: Option<String>,
     /// Its instances, in file order.
     pub instances: Vec<CyclicCell>,
+    /// Per instance, its inter-robot operations (names and descriptions, which the model does
+    /// not keep, and which of its lags and compatible groups each holds).
+    pub operations: Vec<Vec<Operation>>,
     /// The XML file, for diagnostics.
     pub sources: SourceMap,
+}
+
+/// One `<operation>` of an instance: what `cellc import` writes as a comment above its lags
+/// and compatible pairs.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Operation {
+    /// Its `<name>`.
+    pub name: Option<String>,
+    /// Its `<desc>`.
+    pub desc: Option<String>,
+    /// Its time lags: `CyclicCell::lags[lags]`.
+    pub lags: std::ops::Range<usize>,
+    /// Its compatible pairs, if it has a `<spatial-compatibility>`:
+    /// `CyclicCell::compatibility[k]`.
+    pub compatibility: Option<usize>,
 }
 
 /// Why a dataset could not be imported: diagnostics and the source they point into.
@@ -52,6 +70,12 @@ pub(crate) type Res<T> = Result<T, Box<Diagnostic>>;
 
 /// The compatible pairs of one inter-robot operation.
 type Compatibility = Vec<(ModeRef, ModeRef)>;
+
+/// An instance and its operations.
+type Instance = (CyclicCell, Vec<Operation>);
+
+/// The lags, compatible groups and operations of an instance.
+type Operations = (Vec<TimeLag>, Vec<Compatibility>, Vec<Operation>);
 
 /// `with_hint` / `with_note` on a boxed diagnostic.
 pub(crate) trait BoxedDiagnostic {
@@ -85,12 +109,16 @@ pub fn parse_dataset(name: &str, text: String) -> Result<Dataset, ImportError> {
             w.dataset(doc.root_element())
         });
     match result {
-        Ok((name, desc, instances)) => Ok(Dataset {
-            name,
-            desc,
-            instances,
-            sources,
-        }),
+        Ok((name, desc, instances)) => {
+            let (instances, operations) = instances.into_iter().unzip();
+            Ok(Dataset {
+                name,
+                desc,
+                instances,
+                operations,
+                sources,
+            })
+        }
         Err(d) => Err(ImportError {
             sources,
             diagnostics: vec![*d],
@@ -304,7 +332,7 @@ impl Walker {
         })
     }
 
-    fn dataset(&self, root: Node) -> Res<(Option<String>, Option<String>, Vec<CyclicCell>)> {
+    fn dataset(&self, root: Node) -> Res<(Option<String>, Option<String>, Vec<Instance>)> {
         if root.tag_name().name() != "dataset" {
             return Err(self
                 .err(
@@ -330,7 +358,7 @@ impl Walker {
         Ok((name, desc, instances))
     }
 
-    fn instance(&self, n: Node, index: usize) -> Res<CyclicCell> {
+    fn instance(&self, n: Node, index: usize) -> Res<Instance> {
         let kids = self.children(
             n,
             &[
@@ -359,15 +387,16 @@ impl Walker {
                 .unwrap_or(n);
             return Err(self.err(at, "the production cycle time must be positive"));
         }
-        let (lags, compatibility) = match self.one(n, &kids, "inter-robot-operations", false)? {
-            Some(ops) => self.operations(ops, &index)?,
-            None => (Vec::new(), Vec::new()),
-        };
+        let (lags, compatibility, operations) =
+            match self.one(n, &kids, "inter-robot-operations", false)? {
+                Some(ops) => self.operations(ops, &index)?,
+                None => (Vec::new(), Vec::new(), Vec::new()),
+            };
         let collisions = match self.one(n, &kids, "collision-zones", false)? {
             Some(z) => self.collisions(z, &index)?,
             None => Vec::new(),
         };
-        Ok(CyclicCell {
+        let cell = CyclicCell {
             name,
             desc,
             cycle,
@@ -376,7 +405,8 @@ impl Walker {
             compatibility,
             collisions,
             span: self.span(n),
-        })
+        };
+        Ok((cell, operations))
     }
 
     fn robots(&self, n: Node) -> Res<Vec<CyclicRobot>> {
@@ -393,12 +423,12 @@ impl Walker {
         Ok(robots)
     }
 
-    fn operations(&self, n: Node, index: &Index) -> Res<(Vec<TimeLag>, Vec<Compatibility>)> {
+    fn operations(&self, n: Node, index: &Index) -> Res<Operations> {
         let kids = self.children(n, &["operation"], &[])?;
         if kids.is_empty() {
             return Err(self.err(n, "<inter-robot-operations> needs at least one <operation>"));
         }
-        let (mut lags, mut compat) = (Vec::new(), Vec::new());
+        let (mut lags, mut compat, mut infos) = (Vec::new(), Vec::new(), Vec::new());
         let mut oids: HashMap<u32, ()> = HashMap::new();
         let mut edges: HashMap<(u32, u32), ()> = HashMap::new();
         for op in kids {
@@ -416,8 +446,12 @@ impl Walker {
                 ],
                 &["oid"],
             )?;
-            self.opt_text(op, &k, "name")?;
-            self.opt_text(op, &k, "desc")?;
+            let mut info = Operation {
+                name: self.opt_text(op, &k, "name")?,
+                desc: self.opt_text(op, &k, "desc")?,
+                lags: lags.len()..lags.len(),
+                compatibility: None,
+            };
             if let Some(tc) = self.one(op, &k, "time-compatibility", false)? {
                 for lag in self.children(tc, &["time-lag"], &[])? {
                     let l = self.time_lag(lag, index)?;
@@ -440,10 +474,13 @@ impl Walker {
                     };
                     pairs.push((self.location_ref(*a, index)?, self.location_ref(*b, index)?));
                 }
+                info.compatibility = Some(compat.len());
                 compat.push(pairs);
             }
+            info.lags.end = lags.len();
+            infos.push(info);
         }
-        Ok((lags, compat))
+        Ok((lags, compat, infos))
     }
 
     fn time_lag(&self, n: Node, index: &Index) -> Res<TimeLag> {

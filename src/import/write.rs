@@ -7,8 +7,8 @@
 //!
 //! Names: robots and power modes keep their names where they are identifiers, else a close one
 //! (`Robot 0` → `Robot_0`; the original is a comment); activities are `a<aid>`, points
-//! `p<point>`. Names and descriptions of the dataset, instance, robots and activities are kept
-//! as comments. Activities are written in the order of their ids when that keeps the order of
+//! `p<point>`. Names and descriptions of the dataset, instance, robots, activities and
+//! inter-robot operations are kept as comments. Activities are written in the order of their ids when that keeps the order of
 //! the statics and of the dynamics (the generated datasets number them around the cycle), else
 //! statics first; `id N` is written wherever the default (the position) differs. Numbers are
 //! written in Rust's shortest form that reads back to the same `f64`, in SI units.
@@ -16,6 +16,7 @@
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
+use super::Operation;
 use crate::model::cyclic::{ActRef, CyclicCell, CyclicRobot, ModeRef};
 
 /// Why a cell cannot be written.
@@ -42,6 +43,8 @@ pub struct Origin {
     pub index: usize,
     /// The dataset's name and description.
     pub dataset: Vec<String>,
+    /// The instance's inter-robot operations (their names and descriptions are comments).
+    pub operations: Vec<Operation>,
 }
 
 /// An identifier for `name`: letters, digits and `_`, starting with a letter or `_`, not in
@@ -219,7 +222,7 @@ pub fn to_cell(cell: &CyclicCell, origin: &Origin) -> Result<String, WriteError>
         }
         let _ = writeln!(out, "}}");
     }
-    links(&mut out, cell, &robots);
+    links(&mut out, cell, &robots, &origin.operations);
     Ok(out)
 }
 
@@ -299,7 +302,7 @@ fn travel(
 }
 
 /// Lags, compatible pairs and collisions.
-fn links(out: &mut String, cell: &CyclicCell, robots: &[String]) {
+fn links(out: &mut String, cell: &CyclicCell, robots: &[String], operations: &[Operation]) {
     let act = |a: ActRef| -> String {
         match a {
             ActRef::Static(r, i) => format!("{}.a{}", robots[r], cell.robots[r].statics[i].id),
@@ -326,27 +329,70 @@ fn links(out: &mut String, cell: &CyclicCell, robots: &[String]) {
             }
         }
     };
-    if !cell.lags.is_empty() {
+    let lag = |l: &crate::model::cyclic::TimeLag| -> String {
+        let h = if l.height == 0 {
+            String::new()
+        } else {
+            format!(" height {}", l.height)
+        };
+        format!("lag {} -> {} {} s{h}\n", act(l.from), act(l.to), l.length)
+    };
+    let group = |g: &[(ModeRef, ModeRef)]| -> String {
+        if g.is_empty() {
+            return "compatible {}\n".to_string();
+        }
+        let pairs: String = g
+            .iter()
+            .map(|(a, b)| format!("    {}, {}\n", alt(*a), alt(*b)))
+            .collect();
+        format!("compatible {{\n{pairs}}}\n")
+    };
+    // Operation by operation, under their names; then what no operation holds.
+    let mut lag_done = vec![false; cell.lags.len()];
+    let mut group_done = vec![false; cell.compatibility.len()];
+    for op in operations {
+        out.push('\n');
+        comment(out, "", &[op.name.as_deref(), op.desc.as_deref()]);
+        let mut any = false;
+        for (i, l) in cell
+            .lags
+            .iter()
+            .enumerate()
+            .take(op.lags.end)
+            .skip(op.lags.start)
+        {
+            out.push_str(&lag(l));
+            lag_done[i] = true;
+            any = true;
+        }
+        if let Some(k) = op.compatibility
+            && let Some(g) = cell.compatibility.get(k)
+        {
+            if any {
+                out.push('\n');
+            }
+            out.push_str(&group(g));
+            group_done[k] = true;
+        }
+    }
+    let rest: Vec<&crate::model::cyclic::TimeLag> = cell
+        .lags
+        .iter()
+        .zip(&lag_done)
+        .filter(|(_, done)| !**done)
+        .map(|(l, _)| l)
+        .collect();
+    if !rest.is_empty() {
         out.push('\n');
     }
-    for l in &cell.lags {
-        let _ = write!(out, "lag {} -> {} {} s", act(l.from), act(l.to), l.length);
-        if l.height != 0 {
-            let _ = write!(out, " height {}", l.height);
-        }
-        out.push('\n');
+    for l in rest {
+        out.push_str(&lag(l));
     }
-    for group in &cell.compatibility {
-        out.push('\n');
-        if group.is_empty() {
-            let _ = writeln!(out, "compatible {{}}");
-            continue;
+    for (g, done) in cell.compatibility.iter().zip(&group_done) {
+        if !done {
+            out.push('\n');
+            out.push_str(&group(g));
         }
-        let _ = writeln!(out, "compatible {{");
-        for (a, b) in group {
-            let _ = writeln!(out, "    {}, {}", alt(*a), alt(*b));
-        }
-        let _ = writeln!(out, "}}");
     }
     if !cell.collisions.is_empty() {
         out.push('\n');
