@@ -207,6 +207,19 @@ fn the_example_checks_solves_and_is_canonical() {
     assert!(check.ok(), "{:?}", check.violations);
     // The figure docs/language.md quotes for it.
     assert!((check.energy - 1882.34).abs() < 0.005, "{}", check.energy);
+    // `--json` names the activities as the file does.
+    let o = cellc(&["solve", "--json", "examples/cyclic/bench-hand-over.cell"]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let names: Vec<&str> = doc["instances"][0]["schedule"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|a| a["name"].as_str())
+        .collect();
+    assert_eq!(
+        names,
+        ["wait", "put", "reach", "back", "idle", "pick", "weld", "fetch", "carry", "home"]
+    );
     // The compatible pairs hold: the welder picks where the loader put.
     let s = r.schedule.unwrap();
     assert_eq!(s.statics[0][1].location, s.statics[1][1].location);

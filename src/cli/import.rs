@@ -180,6 +180,9 @@ pub struct Activity {
     pub robot: String,
     /// The dataset's activity id.
     pub aid: u32,
+    /// The activity's name (a cyclic `.cell` file's `stay`/`move` name; the dataset's
+    /// `<name>`, if any).
+    pub name: Option<String>,
     /// `static` or `dynamic`.
     pub kind: &'static str,
     /// Start, s (robot 0's cycle is [0, C]).
@@ -208,6 +211,7 @@ fn activities(cell: &crate::model::cyclic::CyclicCell, r: &CyclicResult) -> Vec<
             out.push(Activity {
                 robot: robot.name.clone(),
                 aid: a.id,
+                name: a.name.clone(),
                 kind: "static",
                 start_s: Num(ch.start),
                 duration_s: Num(ch.duration),
@@ -222,6 +226,7 @@ fn activities(cell: &crate::model::cyclic::CyclicCell, r: &CyclicResult) -> Vec<
             out.push(Activity {
                 robot: robot.name.clone(),
                 aid: a.id,
+                name: a.name.clone(),
                 kind: "dynamic",
                 start_s: Num(ch.start),
                 duration_s: Num(ch.duration),
