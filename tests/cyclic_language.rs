@@ -218,7 +218,9 @@ fn the_example_checks_solves_and_is_canonical() {
         .collect();
     assert_eq!(
         names,
-        ["wait", "put", "reach", "back", "idle", "pick", "weld", "fetch", "carry", "home"]
+        [
+            "wait", "put", "reach", "back", "idle", "pick", "weld", "fetch", "carry", "home"
+        ]
     );
     // The compatible pairs hold: the welder picks where the loader put.
     let s = r.schedule.unwrap();
@@ -611,7 +613,71 @@ fn bad_input_is_a_positioned_diagnostic() {
             "expected `at`, found `fro`",
             "fro",
         ),
+        (
+            "stay work 3 s at b_work (idle 100 W)",
+            "stay work 3 s at b_work (idle 100 W)\n    stay extra 1 s at b_extra",
+            "cyclic-stranded",
+            "no movement enters `b_extra`",
+            "b_extra",
+        ),
+        (
+            "energy 10 J for 1 s .. 1 s",
+            "energy 10 J*s * d^-1 for 0 s .. 1 s",
+            "cyclic-not-finite",
+            "not finite",
+            "10 J*s * d^-1",
+        ),
+        (
+            "collision a.work at cheap, b.work at b_work",
+            "compatible {\n    a.go at a_home -> cheap, b.work at b_work\n}",
+            "cyclic-pair-of-locations",
+            "joins two locations",
+            "a.go at a_home -> cheap",
+        ),
+        (
+            "    standstill {\n        idle after 0 s at 50 W\n    }\n    stay rest 0 s .. 20 s at b_home",
+            "    stay rest 0 s .. 20 s at b_home",
+            "cyclic-incomplete",
+            "robot `b` has no power-saving mode",
+            "b: cyclic",
+        ),
+        (
+            "idle after 0 s at 50 W",
+            "idle after 0 s at 50 W\n        idle after 1 s at 5 W",
+            "duplicate",
+            "declared twice",
+            "idle after 1 s",
+        ),
+        (
+            "dear (idle 300 W)",
+            "dear (idle 300 W) last",
+            "cyclic-duplicate",
+            "`last` in robot `a`",
+            "last\n    move go",
+        ),
+        (
+            "cycle 10 s",
+            "cycle 10 s\n}\ncell {\n    cycle 5 s",
+            "duplicate",
+            "",
+            "cell {\n    cycle 5 s",
+        ),
+        (
+            "cycle 10 s",
+            "cycle 10 s\n    cycle 5 s",
+            "duplicate",
+            "`cycle` is set twice",
+            "cycle 5 s",
+        ),
+        (
+            "a.work -> b.work 9 s",
+            "a.work -> b.work 9 s\nlag a.work -> b.work 1 s",
+            "cyclic-duplicate",
+            "a time lag from `a.work` to `b.work`",
+            "lag a.work -> b.work 1 s",
+        ),
     ];
+    assert!(cases.len() >= 28);
     for (from, to, kind, message, needle) in cases {
         let text = variant(from, to);
         let (k, at, rendered) = first_error(&text);

@@ -560,26 +560,32 @@ fn cell_block(
         {
             name = n.value.clone();
         }
+        let mut seen: Option<Span> = None;
         for s in &b.settings {
             match s {
-                ast::Setting::Cycle(ast::CycleExpr::Relative { span, .. }, _) => {
-                    c.issue(Issue::Period {
-                        span: *span,
-                        relative: true,
-                    });
-                    cycle = Some(None);
-                }
-                ast::Setting::Cycle(ast::CycleExpr::Absolute(q), span) => {
-                    if cycle.is_some() {
+                ast::Setting::Cycle(expr, span) => {
+                    if let Some(first) = seen {
                         c.sink.error(Error::Duplicate {
                             what: Duplicated::Setting("cycle".to_string()),
                             span: *span,
-                            first: b.span,
+                            first,
                         });
                         continue;
                     }
-                    let v = c.sink.scalar(q, Quantity::Time);
-                    cycle = Some(c.sink.positive(v, q.span, "the period"));
+                    seen = Some(*span);
+                    cycle = Some(match expr {
+                        ast::CycleExpr::Relative { span, .. } => {
+                            c.issue(Issue::Period {
+                                span: *span,
+                                relative: true,
+                            });
+                            None
+                        }
+                        ast::CycleExpr::Absolute(q) => {
+                            let v = c.sink.scalar(q, Quantity::Time);
+                            c.sink.positive(v, q.span, "the period")
+                        }
+                    });
                 }
                 ast::Setting::Property(p) => c.issue(Issue::Setting {
                     key: p.key.name.clone(),
