@@ -676,8 +676,15 @@ fn bad_input_is_a_positioned_diagnostic() {
             "a time lag from `a.work` to `b.work`",
             "lag a.work -> b.work 1 s",
         ),
+        (
+            "robot a: cyclic",
+            "robot a: cylic",
+            "syntax",
+            "belongs to a cyclic robot",
+            "0 s .. 20 s at a_home last",
+        ),
     ];
-    assert!(cases.len() >= 28);
+    assert!(cases.len() >= 29);
     for (from, to, kind, message, needle) in cases {
         let text = variant(from, to);
         let (k, at, rendered) = first_error(&text);

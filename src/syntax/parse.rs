@@ -439,7 +439,12 @@ fn syntax_error(text: &str, file: FileId, e: &pest::error::Error<Rule>) -> Diagn
     let line_hint = (!LINE_WORDS.contains(&first.as_str()))
         .then(|| closest(&first, LINE_WORDS.iter().copied()))
         .flatten()
-        .map(|k| format!("did you mean `{k}` at the start of this line (`{first}`)?"));
+        .map(|k| format!("did you mean `{k}` at the start of this line (`{first}`)?"))
+        .or_else(|| {
+            (first == "stay").then(|| {
+                "a `stay` belongs to a cyclic robot: `robot NAME: cyclic { … }`".to_string()
+            })
+        });
     let before = text.get(..pos).unwrap_or("");
     let gap = &before[before.trim_end().len()..];
     if !word.is_empty()
