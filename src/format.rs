@@ -107,6 +107,10 @@ fn collect(p: Pair<Rule>, depth: usize, info: &mut Info) {
     }
     let inner_depth = if statement { depth + 1 } else { depth };
     for c in p.into_inner() {
+        // `idle …` is a statement of a robot's body, and a clause after an operation.
+        if rule == Rule::robot_body && c.as_rule() == Rule::idle_clause {
+            info.starts.insert(c.as_span().start(), inner_depth);
+        }
         collect(c, inner_depth, info);
     }
 }

@@ -313,6 +313,9 @@ pub struct Robot {
     pub gravity: [f64; 3],
     /// Power-saving modes for standstill.
     pub modes: Vec<PowerMode>,
+    /// Power at the home pose, when given as data (`idle P (MODE P, …)` in its body); otherwise
+    /// the holding power of its dynamics there.
+    pub idle: Option<IdlePower>,
     /// Span of the robot's declaration.
     pub span: Span,
 }
@@ -337,6 +340,7 @@ impl Robot {
             home: None,
             gravity: [0.0, 0.0, -9.81],
             modes: Vec::new(),
+            idle: None,
             span,
         }
     }
@@ -506,7 +510,22 @@ pub struct Operation {
     pub zones: Vec<ZoneId>,
     /// Bounds on the duration, s.
     pub duration: DurationBounds,
+    /// Power drawn waiting after it, at its end pose, when given (`idle P (MODE P, …)`);
+    /// otherwise the physics model's holding power there (0 W after a given-energy operation).
+    pub idle: Option<IdlePower>,
     /// Where it was declared.
+    pub span: Span,
+}
+
+/// Idle power at one pose, given as data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdlePower {
+    /// With the motors on, W.
+    pub power: f64,
+    /// In power-saving modes: (index into the robot's `modes`, W); the other modes draw their
+    /// own power.
+    pub modes: Vec<(usize, f64)>,
+    /// The `idle` clause.
     pub span: Span,
 }
 

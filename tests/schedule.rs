@@ -65,6 +65,7 @@ impl B {
                 kind,
                 zones,
                 duration: DurationBounds::default(),
+                idle: None,
                 span: Span::default(),
             });
             ids.push(OpId(self.cell.operations.len() - 1));
@@ -1116,4 +1117,52 @@ fn the_checker_reports_every_kind_of_violation() {
         "tasks R1.t and R1.u interleave by 0.500000 s",
     ];
     assert_eq!(r.violations, expect, "{:#?}", r.violations);
+}
+
+/// `idle P (MODE P)` on an operation: the power at its end pose, and a mode's power there, as
+/// data; in a robot's body, the same at home. R1 holds a (1 s) then b (1 s) after R2's 6 s hold
+/// x, in a 9 s cycle; R1 at home 50 W, brakes 5 W after 2 s; after a 40 W. a's gap g and the
+/// home gap 7 − g share R1's 7 idle seconds (R2 idles 3 s at home at 0 W). By hand:
+/// - brakes 5 W everywhere: 7 s × 5 W = 35 J (both gaps ≥ 2 s, or one of 7 s);
+/// - brakes 1 W after a: g = 7 (a at 0..1, b at 8..9), 7 J; a home gap of 2 s or more costs
+///   5 W a second, a shorter one 50 W;
+/// - and brakes 0.5 W at home: g = 0 (a at 5..6, b at 6..7), home 7 s × 0.5 W = 3.5 J.
+#[test]
+fn idle_power_given_per_pose_and_mode() {
+    let text = |op_modes: &str, home_modes: &str| {
+        format!(
+            "robot R1: puma560 {{\n    standstill {{ brakes after 2 s at 5 W }}\n    idle 50 W{home_modes}\n}}\n\
+             robot R2: puma560 {{ idle 0 W }}\n\
+             task R1.t {{\n    hold a 1 s at 0 W idle 40 W{op_modes}\n    hold b 1 s at 0 W\n}}\n\
+             task R2.u {{\n    hold x 6 s at 0 W\n}}\n\
+             precedence R1.b after R2.x\n"
+        )
+    };
+    for (op_modes, home_modes, expect) in [
+        ("", "", 35.0),
+        (" (brakes 1 W)", "", 7.0),
+        (" (brakes 1 W)", " (brakes 0.5 W)", 3.5),
+    ] {
+        let t = text(op_modes, home_modes);
+        let (cell, _) = match cellc::lower::load_str("idle.cell", &t) {
+            Ok(l) => l,
+            Err(f) => panic!("does not lower:\n{t}\n{}", f.render()),
+        };
+        let inp = inputs(&cell);
+        assert_eq!(
+            (inp.ops[0].hold_power_end, inp.home_power.clone()),
+            (40.0, vec![50.0, 0.0])
+        );
+        let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
+        assert!(s.check.ok(), "{:?}", s.check.violations);
+        assert!(
+            (s.objective - expect).abs() < 1e-6 && (s.check.energy.total - expect).abs() < 1e-6,
+            "{op_modes}/{home_modes}: objective {}, checked {}, expected {expect}",
+            s.objective,
+            s.check.energy.total
+        );
+        // The formatter keeps both clauses.
+        let f = cellc::format::format(&t, Default::default()).expect("formats");
+        assert!(f.contains(&format!("idle 40 W{op_modes}")), "{f}");
+    }
 }

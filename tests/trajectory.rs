@@ -74,6 +74,7 @@ fn cell(robot: Robot, path: Path, topp_points: usize) -> Cell {
         kind: OperationKind::Move(path),
         zones: Vec::new(),
         duration: DurationBounds::default(),
+        idle: None,
         span: Span::default(),
     };
     let task = Task {

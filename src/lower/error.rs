@@ -362,6 +362,11 @@ pub enum NameKind {
         /// The robot.
         robot: String,
     },
+    /// A power-saving mode of `robot`.
+    Mode {
+        /// The robot.
+        robot: String,
+    },
     /// A built-in robot model.
     Model,
     /// A DH convention.
@@ -447,6 +452,8 @@ pub enum Duplicated {
     },
     /// Two terms with the same power of `d`.
     PolyTerm(i32),
+    /// A second `idle` clause of an operation.
+    Idle,
 }
 
 /// A list and the count it should have.
@@ -999,6 +1006,19 @@ fn unknown_name(kind: &NameKind, name: &str, span: Span, candidates: &[String]) 
             .with_label("unknown name");
             (d, near.map(|c| format!("did you mean `{robot}.{c}`?")))
         }
+        NameKind::Mode { robot } => {
+            let d = Diagnostic::error(
+                format!("robot `{robot}` has no power-saving mode named `{name}`"),
+                span,
+            )
+            .with_label("unknown mode");
+            let fallback = if list.is_empty() {
+                format!("declare it in the robot's `standstill {{ {name} after T at P }}`")
+            } else {
+                format!("its modes: {list}")
+            };
+            (d, did_you_mean.or(Some(fallback)))
+        }
         NameKind::Model => {
             let d = Diagnostic::error(format!("no built-in robot model named `{name}`"), span)
                 .with_label("unknown model");
@@ -1066,6 +1086,10 @@ fn duplicate(what: &Duplicated, span: Span, first: Span) -> Diagnostic {
             .with_secondary(first, "first declared here")
             .with_hint("task and operation names must be unique per robot");
         }
+        Duplicated::Idle => (
+            "the idle power is given twice".to_string(),
+            "first given here",
+        ),
         Duplicated::DurationBound { shortest } => {
             let which = if *shortest { "shortest" } else { "longest" };
             (

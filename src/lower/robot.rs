@@ -118,11 +118,13 @@ fn robot_items<'a>(
     let is_dh = matches!(r.source, ast::RobotSource::Dh { .. });
     let mut seen: Vec<(&str, Span)> = Vec::new();
     let mut home_lit = None;
+    let mut idle = None;
     for item in &r.items {
         let (key, span) = match item {
             ast::RobotItem::Link(l) => ("link", l.span),
             ast::RobotItem::Payload(p) => ("payload", p.span),
             ast::RobotItem::Standstill(_, s) => ("standstill", *s),
+            ast::RobotItem::Idle(c) => ("idle", c.span),
             ast::RobotItem::Property(p) => (p.key.name.as_str(), p.key.span),
         };
         if key != "link" {
@@ -151,12 +153,17 @@ fn robot_items<'a>(
                 }
             }
             ast::RobotItem::Standstill(modes, _) => lower_modes(lw, robot, modes),
+            ast::RobotItem::Idle(c) => idle = Some(c),
             ast::RobotItem::Property(p) => {
                 if let Some(v) = robot_property(lw, robot, p) {
                     home_lit = Some(v);
                 }
             }
         }
+    }
+    if let Some(c) = idle {
+        let modes: Vec<String> = robot.modes.iter().map(|m| m.name.clone()).collect();
+        robot.idle = super::task::idle_power(lw, std::slice::from_ref(c), &robot.name, &modes);
     }
     home_lit
 }

@@ -2,12 +2,12 @@
 
 use super::Lower;
 use super::error::{
-    Counted, Duplicated, Error, Expected, FileKind, JointCountBasis, Posed, Warning,
+    Counted, Duplicated, Error, Expected, FileKind, JointCountBasis, NameKind, Posed, Warning,
 };
 use super::robot::check_in_limits;
 use super::values::Sink;
 use crate::model::{
-    self, DurationBounds, EnergyFunction, OpId, OperationKind, Path, RobotId, TaskId,
+    self, DurationBounds, EnergyFunction, IdlePower, OpId, OperationKind, Path, RobotId, TaskId,
 };
 use crate::span::Span;
 use crate::syntax::ast;
@@ -72,6 +72,7 @@ pub(super) fn lower_task(lw: &mut Lower, t: &ast::Task) -> Option<TaskId> {
             },
             zones: Vec::new(),
             duration: DurationBounds::default(),
+            idle: None,
             span: op.span,
         });
         let id = OpId(lw.operations.len());
@@ -196,6 +197,14 @@ fn lower_op(
         }
     }
     let duration = durations(lw, &op.durations);
+    let (robot_name, modes): (String, Vec<String>) = match lw.robots.get(robot.0) {
+        Some(r) => (
+            r.name.clone(),
+            r.modes.iter().map(|m| m.name.clone()).collect(),
+        ),
+        None => (String::new(), Vec::new()),
+    };
+    let idle = idle_power(lw, &op.idle, &robot_name, &modes);
     if lw.sink.errors.len() > before {
         return None;
     }
@@ -212,7 +221,62 @@ fn lower_op(
         kind: kind?,
         zones,
         duration: duration?,
+        idle,
         span: op.span,
+    })
+}
+
+/// The `idle P (MODE P, …)` clause of an operation or a robot (at most one): powers ≥ 0, modes
+/// of the robot (`known`), each once.
+pub(super) fn idle_power(
+    lw: &mut Lower,
+    clauses: &[ast::IdleClause],
+    robot_name: &str,
+    known: &[String],
+) -> Option<IdlePower> {
+    let c = clauses.first()?;
+    if let Some(second) = clauses.get(1) {
+        lw.sink.error(Error::Duplicate {
+            what: Duplicated::Idle,
+            span: second.span,
+            first: c.span,
+        });
+    }
+    let p = lw.sink.scalar(&c.power, Quantity::Power);
+    let power = lw.sink.non_negative(p, c.power.span, "an idle power");
+    let mut modes: Vec<(usize, f64)> = Vec::new();
+    let mut seen: Vec<(usize, Span)> = Vec::new();
+    for (name, q) in &c.modes {
+        let p = lw.sink.scalar(q, Quantity::Power);
+        let p = lw.sink.non_negative(p, q.span, "a mode's idle power");
+        let Some(i) = known.iter().position(|k| *k == name.name) else {
+            lw.sink.error(Error::UnknownName {
+                kind: NameKind::Mode {
+                    robot: robot_name.to_string(),
+                },
+                name: name.name.clone(),
+                span: name.span,
+                candidates: known.to_vec(),
+            });
+            continue;
+        };
+        if let Some(&(_, first)) = seen.iter().find(|(j, _)| *j == i) {
+            lw.sink.error(Error::Duplicate {
+                what: Duplicated::Mode(name.name.clone()),
+                span: name.span,
+                first,
+            });
+            continue;
+        }
+        seen.push((i, name.span));
+        if let Some(p) = p {
+            modes.push((i, p));
+        }
+    }
+    Some(IdlePower {
+        power: power?,
+        modes,
+        span: c.span,
     })
 }
 

@@ -50,12 +50,13 @@ pub fn sub_cell_in(
 ) -> Option<(Cell, Inputs)> {
     let mut robot_map = vec![None; cell.robots.len()];
     let mut robots = Vec::new();
-    let mut home = Vec::new();
+    let (mut home, mut home_modes) = (Vec::new(), Vec::new());
     for (r, robot) in cell.robots.iter().enumerate() {
         if keep.contains(&RobotId(r)) {
             robot_map[r] = Some(RobotId(robots.len()));
             robots.push(robot.clone());
             home.push(*inputs.home_power.get(r)?);
+            home_modes.push(inputs.home_mode_power.get(r)?.clone());
         }
     }
     let mut task_map = vec![None; cell.tasks.len()];
@@ -128,6 +129,7 @@ pub fn sub_cell_in(
     let inputs = Inputs {
         ops: ops_in,
         home_power: home,
+        home_mode_power: home_modes,
         scaling: inputs.scaling,
     };
     Some((sub, inputs))

@@ -248,13 +248,15 @@ pub fn energy(
     let mut idle_time = vec![0.0; cell.robots.len()];
     for (r, robot) in cell.robots.iter().enumerate() {
         let home = inputs.home_power.get(r).copied().unwrap_or(0.0);
-        let cost = |g: f64, ph: f64| {
+        let own: Vec<f64> = match inputs.home_mode_power.get(r) {
+            Some(p) => p.clone(),
+            None => robot.modes.iter().map(|m| m.power).collect(),
+        };
+        let cost = |g: f64, ph: f64, powers: &[f64]| {
             let g = g.max(0.0);
-            let best = robot
-                .modes
-                .iter()
-                .filter(|m| g >= m.min_idle - 1e-6)
-                .map(|m| m.power)
+            let best = (robot.modes.iter().zip(powers))
+                .filter(|(m, _)| g >= m.min_idle - 1e-6)
+                .map(|(_, &p)| p)
                 .fold(ph, f64::min);
             g * best
         };
@@ -271,19 +273,19 @@ pub fn energy(
             let (a, b) = (w[0].0, w[1].0);
             let g = start[b] - (start[a] + dur[a]);
             let same_task = cell.operations[a].task == cell.operations[b].task;
-            let ph = if same_task {
-                inputs.ops[a].hold_power_end
+            let (ph, powers) = if same_task {
+                (inputs.ops[a].hold_power_end, &inputs.ops[a].mode_power[..])
             } else {
-                home
+                (home, &own[..])
             };
-            idle += cost(g, ph);
+            idle += cost(g, ph, powers);
             t_idle += g.max(0.0);
         }
         let wrap = match (ops.first(), ops.last()) {
             (Some(f), Some(l)) => cycle - (start[l.0] + dur[l.0]) + start[f.0],
             _ => cycle,
         };
-        idle += cost(wrap, home);
+        idle += cost(wrap, home, &own);
         t_idle += wrap.max(0.0);
         per_robot[r] = (motion, idle);
         idle_time[r] = t_idle;

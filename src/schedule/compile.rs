@@ -772,6 +772,7 @@ impl<'a> Builder<'a> {
                     let interval = Interval {
                         label: format!("{},{}", ops[a].qualified_name(), ops[b].name),
                         hold: self.f.inputs.ops[a].hold_power_end,
+                        mode_power: self.f.inputs.ops[a].mode_power.clone(),
                         longest: (w.lf[b] - dmin[b] - w.es[a] - dmin[a]).max(0.0),
                         bounds: vec![self.start[b] - self.end(a)],
                     };
@@ -788,6 +789,13 @@ impl<'a> Builder<'a> {
     fn home_modes(&mut self, r: usize) {
         let robot = &self.f.cell.robots[r];
         let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
+        let home_modes = self
+            .f
+            .inputs
+            .home_mode_power
+            .get(r)
+            .cloned()
+            .unwrap_or_default();
         let tasks = self.f.tasks_of(r);
         let first = |t: &Task| t.ops.first().map_or(0, |o| o.0);
         let last = |t: &Task| t.ops.last().map_or(0, |o| o.0);
@@ -803,6 +811,7 @@ impl<'a> Builder<'a> {
         let interval = Interval {
             label,
             hold: home,
+            mode_power: home_modes.clone(),
             longest: self.f.w.horizon,
             bounds,
         };
@@ -819,6 +828,13 @@ impl<'a> Builder<'a> {
     fn successors(&mut self, r: usize, tasks: &[&Task]) {
         let robot = &self.f.cell.robots[r];
         let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
+        let home_modes = self
+            .f
+            .inputs
+            .home_mode_power
+            .get(r)
+            .cloned()
+            .unwrap_or_default();
         let (k, big) = (tasks.len(), self.f.w.horizon + EPS);
         let origin = Origin::new("robot", robot.name.clone(), robot.span);
         let names: Vec<String> = tasks.iter().map(|t| t.qualified_name()).collect();
@@ -880,6 +896,7 @@ impl<'a> Builder<'a> {
             intervals.push(Interval {
                 label: format!("{},next", names[a]),
                 hold: home,
+                mode_power: home_modes.clone(),
                 longest: self.f.w.horizon,
                 bounds,
             });
@@ -896,6 +913,8 @@ struct Interval {
     label: String,
     /// Holding power when no mode is used, W.
     hold: f64,
+    /// Power in each of the robot's modes there, W (indexed like `Robot::modes`).
+    mode_power: Vec<f64>,
     /// The longest the interval can be, s.
     longest: f64,
     /// Upper bounds on its length: `gap <= bound` for each.
@@ -909,21 +928,23 @@ struct Interval {
 /// `(P_hold - P_m) mode_t[m]` off the objective.
 fn mode_interval(out: &mut Named, robot: &Robot, iv: Interval) {
     let (label, longest) = (&iv.label, iv.longest + EPS);
-    let useful: Vec<&PowerMode> = (robot.modes.iter())
-        .filter(|m| m.power < iv.hold && m.min_idle <= longest)
+    let power = |i: usize, m: &PowerMode| iv.mode_power.get(i).copied().unwrap_or(m.power);
+    let useful: Vec<(f64, &PowerMode)> = (robot.modes.iter().enumerate())
+        .map(|(i, m)| (power(i, m), m))
+        .filter(|&(p, m)| p < iv.hold && m.min_idle <= longest)
         .collect();
     if useful.is_empty() {
         return;
     }
     let mut times = Vec::new();
     let mut ons = Vec::new();
-    for m in useful {
+    for (p, m) in useful {
         let origin = Origin::new("mode", format!("{}.{}", robot.name, m.name), m.span);
         let name = format!("mode_t[{label}:{}]", m.name);
         let t = out.column(name, VarKind::Continuous, 0.0, longest, origin.clone());
         let on = out.binary(format!("mode[{label}:{}]", m.name), origin.clone());
         // The saving against holding: (hold - power) per second in the mode.
-        out.p.add_objective(t, -(iv.hold - m.power));
+        out.p.add_objective(t, -(iv.hold - p));
         let name = format!("mode_on[{label}:{}]", m.name);
         out.row(name, t.leq(longest * on), origin.clone());
         out.row(

@@ -172,6 +172,7 @@ fn generated(sizes: &[Vec<usize>], zones: usize, seed: u64, touched: &[Vec<usize
                         _ => vec![],
                     },
                     duration: DurationBounds::default(),
+                    idle: None,
                     span,
                 });
                 ids.push(OpId(operations.len() - 1));

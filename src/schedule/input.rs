@@ -10,7 +10,9 @@
 //! entered with; an operation with a given energy function has no pose, so 0 W); between tasks
 //! and at the cycle end it waits at home (`hold_power_start` of a task's first motion, which starts
 //! at home, else `hold_power_end` of a task's last motion, which ends there, else the holding
-//! power at its home pose from its model, else 0 W).
+//! power at its home pose from its model, else 0 W). An operation's `idle P (MODE P, …)` clause
+//! gives the power at its end pose, and its modes' powers there, as data instead; the same
+//! clause in a robot's body gives them at home.
 
 use crate::model::{Cell, EnergyFunction, OpId, OperationKind, Scaling};
 
@@ -59,6 +61,9 @@ pub struct OpInput {
     pub max: f64,
     /// Holding power while waiting after this operation inside its task, W.
     pub hold_power_end: f64,
+    /// Power of each of the robot's power-saving modes while waiting there, W, indexed like
+    /// `Robot::modes`: the mode's own power unless the operation's `idle` clause gives one.
+    pub mode_power: Vec<f64>,
 }
 
 /// Everything the scheduler needs besides the cell.
@@ -68,6 +73,9 @@ pub struct Inputs {
     pub ops: Vec<OpInput>,
     /// Holding power at each robot's home pose, W, indexed like [`Cell::robots`].
     pub home_power: Vec<f64>,
+    /// Power of each robot's power-saving modes at home, W, indexed like [`Cell::robots`], then
+    /// like `Robot::modes`.
+    pub home_mode_power: Vec<Vec<f64>>,
     /// The scaling the inputs were built for.
     pub scaling: Scaling,
 }
@@ -142,11 +150,24 @@ impl Inputs {
                     )
                 }
             };
+            let mut mode_power: Vec<f64> = (cell.robots.get(op.robot.0))
+                .map(|r| r.modes.iter().map(|m| m.power).collect())
+                .unwrap_or_default();
+            let mut hold_end = hold_end;
+            if let Some(idle) = &op.idle {
+                hold_end = idle.power;
+                for &(m, w) in &idle.modes {
+                    if let Some(p) = mode_power.get_mut(m) {
+                        *p = w;
+                    }
+                }
+            }
             ops.push(OpInput {
                 energy,
                 min,
                 max,
                 hold_power_end: hold_end,
+                mode_power,
             });
         }
         // Home power per robot.
@@ -176,15 +197,33 @@ impl Inputs {
             }
             *hp = found.unwrap_or_else(|| home_holding_power(&cell.robots[r]));
         }
-        // A hold step keeps the pose it was entered with.
+        let mut home_mode_power = Vec::with_capacity(cell.robots.len());
+        for (robot, hp) in cell.robots.iter().zip(&mut home_power) {
+            let mut modes: Vec<f64> = robot.modes.iter().map(|m| m.power).collect();
+            if let Some(idle) = &robot.idle {
+                *hp = idle.power;
+                for &(m, w) in &idle.modes {
+                    if let Some(p) = modes.get_mut(m) {
+                        *p = w;
+                    }
+                }
+            }
+            home_mode_power.push(modes);
+        }
+        // A hold step keeps the pose it was entered with (and its modes' powers there).
         for task in &cell.tasks {
             let mut pose_power = home_power.get(task.robot.0).copied().unwrap_or(0.0);
+            let mut pose_modes: Option<Vec<f64>> = None;
             for o in &task.ops {
                 if let Some(inp) = ops.get_mut(o.0) {
                     if inp.hold_power_end.is_nan() {
                         inp.hold_power_end = pose_power;
+                        if let Some(m) = &pose_modes {
+                            inp.mode_power.clone_from(m);
+                        }
                     }
                     pose_power = inp.hold_power_end;
+                    pose_modes = Some(inp.mode_power.clone());
                 }
             }
         }
@@ -209,6 +248,7 @@ impl Inputs {
         Ok(Inputs {
             ops,
             home_power,
+            home_mode_power,
             scaling,
         })
     }

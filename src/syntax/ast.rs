@@ -221,6 +221,8 @@ pub enum RobotItem {
     Payload(Payload),
     /// `standstill { mode after t at p; … }`.
     Standstill(Vec<Mode>, Span),
+    /// `idle P (MODE P, …)`: the power at the home pose.
+    Idle(IdleClause),
     /// `motors { … }`, `limits { … }`, `home [..]`, …
     Property(Property),
 }
@@ -324,7 +326,21 @@ pub struct Operation {
     pub zones: Vec<Ident>,
     /// `duration …` clauses.
     pub durations: Vec<DurationClause>,
+    /// `idle …` clauses (at most one is valid).
+    pub idle: Vec<IdleClause>,
     /// The whole operation.
+    pub span: Span,
+}
+
+/// `idle P (MODE P, …)`: the power drawn waiting after an operation, at its end pose, and in
+/// named power-saving modes there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdleClause {
+    /// Motors on.
+    pub power: Quantity,
+    /// Per power-saving mode.
+    pub modes: Vec<(Ident, Quantity)>,
+    /// The whole clause.
     pub span: Span,
 }
 

@@ -72,7 +72,8 @@ pub fn rule_name(rule: Rule) -> &'static str {
         Rule::poly_sign => "`+` or `-`",
         Rule::poly_term => "a term such as `3 J/s * d`",
         Rule::d_power => "`d`",
-        Rule::op_clause => "`in` or `duration`",
+        Rule::op_clause => "`in`, `duration` or `idle`",
+        Rule::idle_clause => "`idle`",
         Rule::zones_clause => "`in`",
         Rule::duration_clause => "`duration`",
         Rule::duration_range => "a range such as `1 s .. 4 s`",
@@ -122,6 +123,7 @@ pub fn rule_name(rule: Rule) -> &'static str {
         Rule::kw_d => "`d`",
         Rule::kw_in => "`in`",
         Rule::kw_duration => "`duration`",
+        Rule::kw_idle => "`idle`",
         Rule::kw_precedence => "`precedence`",
         Rule::kw_home => "`home`",
         Rule::cyclic_robot => "a cyclic robot",
@@ -190,6 +192,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_d
             | Rule::kw_in
             | Rule::kw_duration
+            | Rule::kw_idle
             | Rule::kw_precedence
             | Rule::kw_home
             | Rule::kw_cyclic
@@ -299,7 +302,7 @@ fn keywords_of(rule: Rule) -> &'static [&'static str] {
     match rule {
         Rule::file | Rule::item => &["include", "cell", "robot", "zone", "task", "precedence"],
         Rule::operation => &["move", "hold", "op"],
-        Rule::op_clause => &["in", "duration"],
+        Rule::op_clause => &["in", "duration", "idle"],
         Rule::robot_source | Rule::builtin_source => &["urdf", "dh", "cyclic"],
         Rule::cyclic_item => &["standstill", "stay", "move"],
         _ => &[],
@@ -783,6 +786,7 @@ impl Builder {
                     span,
                 }))
             }
+            Rule::idle_clause => Ok(RobotItem::Idle(self.idle_clause(p)?)),
             Rule::standstill => {
                 let mut modes = Vec::new();
                 for m in self.kids(p) {
@@ -896,6 +900,7 @@ impl Builder {
         };
         let mut zones = Vec::new();
         let mut durations = Vec::new();
+        let mut idle = Vec::new();
         for c in it {
             let cs = self.span(&c);
             match c.as_rule() {
@@ -922,6 +927,7 @@ impl Builder {
                         _ => return Err(self.unexpected(&d)),
                     }
                 }
+                Rule::idle_clause => idle.push(self.idle_clause(c)?),
                 _ => return Err(self.unexpected(&c)),
             }
         }
@@ -930,8 +936,23 @@ impl Builder {
             kind,
             zones,
             durations,
+            idle,
             span,
         })
+    }
+
+    fn idle_clause(&self, c: Pair<Rule>) -> PResult<IdleClause> {
+        let span = self.span(&c);
+        let mut it = self.kids(c);
+        let power = self.quantity(self.next(&mut it, span)?)?;
+        let mut modes = Vec::new();
+        for m in it {
+            let ms = self.span(&m);
+            let mut mi = self.kids(m);
+            let name = self.ident(self.next(&mut mi, ms)?);
+            modes.push((name, self.quantity(self.next(&mut mi, ms)?)?));
+        }
+        Ok(IdleClause { power, modes, span })
     }
 
     fn energy(&self, p: Pair<Rule>) -> PResult<EnergySpec> {
