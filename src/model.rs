@@ -550,10 +550,14 @@ pub struct DurationBounds {
 pub enum OperationKind {
     /// A motion along a path.
     Move(Path),
-    /// A stationary process step of fixed duration and power.
+    /// A stationary step at the pose it is entered with: of fixed duration, or flexible
+    /// (`longest` > `duration`: the robot stands there as long as the schedule needs, within the
+    /// range, and may spend it in a power-saving mode).
     Hold {
-        /// Duration, s (> 0).
+        /// Duration, s (> 0); the shortest of a flexible step.
         duration: f64,
+        /// The longest duration, s (= `duration` for a fixed step).
+        longest: f64,
         /// Power drawn during the step, W (the robot's holding power is not added).
         power: f64,
     },

@@ -335,6 +335,7 @@ fn literals_are_converted_to_si() {
         c.operations[1].kind,
         OperationKind::Hold {
             duration: 0.25,
+            longest: 0.25,
             power: 1500.0
         }
     );

@@ -101,6 +101,7 @@ fn poly(c: f64, k: f64, lo: f64, hi: f64) -> OperationKind {
 fn hold(d: f64, p: f64) -> OperationKind {
     OperationKind::Hold {
         duration: d,
+        longest: d,
         power: p,
     }
 }
@@ -1165,4 +1166,33 @@ fn idle_power_given_per_pose_and_mode() {
         let f = cellc::format::format(&t, Default::default()).expect("formats");
         assert!(f.contains(&format!("idle 40 W{op_modes}")), "{f}");
     }
+}
+
+/// A flexible `hold` (1 s .. 8 s) is a stay during which the robot may use a power-saving mode.
+/// R1 stays w then holds b (1 s) after R2's 6 s hold x, in a 9 s cycle: 8 s to spend in w, in
+/// the wait after it (both at w's pose: 50 W, brakes 2 W after 2 s) or at home (50 W; braking
+/// there costs 60 W, so never). By hand: w for 8 s braked, 16 J (any split of the 8 s between w
+/// and the wait after it, both of 2 s or more, is the same); were w's time always paid at its
+/// own 50 W, the best would be w for 1 s (50 J) and a 7 s braked wait (14 J): 64 J.
+#[test]
+fn a_flexible_hold_may_be_spent_in_a_power_saving_mode() {
+    let text = "robot R1: puma560 {\n    standstill { brakes after 2 s at 60 W }\n    idle 50 W\n}\n\
+                robot R2: puma560 { idle 0 W }\n\
+                task R1.t {\n    hold w 1 s .. 8 s at 50 W idle 50 W (brakes 2 W)\n    hold b 1 s at 0 W\n}\n\
+                task R2.u {\n    hold x 6 s at 0 W\n}\n\
+                precedence R1.b after R2.x\n";
+    let (cell, _) = match cellc::lower::load_str("flexible.cell", text) {
+        Ok(l) => l,
+        Err(f) => panic!("does not lower:\n{text}\n{}", f.render()),
+    };
+    let inp = inputs(&cell);
+    assert_eq!((inp.ops[0].min, inp.ops[0].max), (1.0, 8.0));
+    let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
+    assert!(s.check.ok(), "{:?}", s.check.violations);
+    assert!(
+        (s.objective - 16.0).abs() < 1e-6 && (s.check.energy.total - 16.0).abs() < 1e-6,
+        "objective {}, checked {}",
+        s.objective,
+        s.check.energy.total
+    );
 }

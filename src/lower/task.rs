@@ -68,6 +68,7 @@ pub(super) fn lower_task(lw: &mut Lower, t: &ast::Task) -> Option<TaskId> {
             task: task_id,
             kind: OperationKind::Hold {
                 duration: 1.0,
+                longest: 1.0,
                 power: 0.0,
             },
             zones: Vec::new(),
@@ -176,13 +177,35 @@ fn lower_op(
                 _ => None,
             }
         }
-        ast::OpKind::Hold { duration, power } => {
+        ast::OpKind::Hold {
+            duration,
+            longest,
+            power,
+        } => {
             let d = lw.sink.scalar(duration, Quantity::Time);
             let d = lw.sink.positive(d, duration.span, "a hold's duration");
+            let l = match longest {
+                Some(q) => {
+                    let l = lw.sink.scalar(q, Quantity::Time);
+                    let l = lw.sink.positive(l, q.span, "a hold's longest duration");
+                    match (d, l) {
+                        (Some(a), Some(b)) if b < a => {
+                            lw.sink.error(Error::EmptyDurationRange { span: q.span });
+                            None
+                        }
+                        _ => l,
+                    }
+                }
+                None => d,
+            };
             let p = lw.sink.scalar(power, Quantity::Power);
             let p = lw.sink.non_negative(p, power.span, "a hold's power");
-            match (d, p) {
-                (Some(duration), Some(power)) => Some(OperationKind::Hold { duration, power }),
+            match (d, l, p) {
+                (Some(duration), Some(longest), Some(power)) => Some(OperationKind::Hold {
+                    duration,
+                    longest,
+                    power,
+                }),
                 _ => None,
             }
         }

@@ -8,7 +8,7 @@
 //! first start) at home; a power-saving mode is applied where the interval is long enough and it
 //! is cheaper.
 
-use crate::model::{Cell, OpId, RobotId};
+use crate::model::{Cell, OpId, OperationKind, RobotId};
 
 use super::graph::{node_end, node_start, zone_blocks};
 use super::input::Inputs;
@@ -234,6 +234,30 @@ impl Timing<'_> {
     }
 }
 
+/// Operation `i`'s energy at duration `d`: its function, except that a flexible `hold` is spent
+/// in the cheapest power-saving mode whose minimal idle time it reaches, at its pose's mode
+/// powers, where that is below the step's own power.
+fn op_energy(cell: &Cell, inputs: &Inputs, i: usize, d: f64) -> f64 {
+    let op = &cell.operations[i];
+    let e = inputs.ops[i].energy.eval(d);
+    let OperationKind::Hold {
+        duration,
+        longest,
+        power,
+    } = op.kind
+    else {
+        return e;
+    };
+    let Some(robot) = cell.robots.get(op.robot.0).filter(|_| longest > duration) else {
+        return e;
+    };
+    let best = (robot.modes.iter().zip(&inputs.ops[i].mode_power))
+        .filter(|(m, _)| d >= m.min_idle - 1e-6)
+        .map(|(_, &p)| p)
+        .fold(power, f64::min);
+    d * best
+}
+
 /// The true energy of a schedule (see the module docs for idle intervals and modes).
 pub fn energy(
     cell: &Cell,
@@ -243,7 +267,7 @@ pub fn energy(
     cycle: f64,
 ) -> EnergyBreakdown {
     let n = cell.operations.len().min(start.len()).min(dur.len());
-    let per_op: Vec<f64> = (0..n).map(|i| inputs.ops[i].energy.eval(dur[i])).collect();
+    let per_op: Vec<f64> = (0..n).map(|i| op_energy(cell, inputs, i, dur[i])).collect();
     let mut per_robot = vec![(0.0, 0.0); cell.robots.len()];
     let mut idle_time = vec![0.0; cell.robots.len()];
     for (r, robot) in cell.robots.iter().enumerate() {

@@ -20,7 +20,9 @@
 use std::collections::HashSet;
 
 use crate::milp::{ColId, Constraint, Expr, Origin, Problem, VarKind};
-use crate::model::{Cell, CycleBound, OpId, PowerMode, Robot, RobotId, Task, TaskId, ZoneId};
+use crate::model::{
+    Cell, CycleBound, OpId, OperationKind, PowerMode, Robot, RobotId, Task, TaskId, ZoneId,
+};
 use crate::span::Span;
 
 use super::ScheduleError;
@@ -746,6 +748,9 @@ impl<'a> Builder<'a> {
     fn idle_in_tasks(&mut self) {
         for r in 0..self.f.cell.robots.len() {
             for t in self.f.tasks_of(r) {
+                for &o in &t.ops {
+                    self.flexible_hold_modes(o.0);
+                }
                 for win in t.ops.windows(2) {
                     let (a, b) = (win[0].0, win[1].0);
                     let hold = self.f.inputs.ops[a].hold_power_end;
@@ -781,6 +786,33 @@ impl<'a> Builder<'a> {
             }
             self.home_modes(r);
         }
+    }
+
+    /// Modes during a flexible `hold` (operation `o`): the robot stands at its pose for the
+    /// step's whole duration, which bounds the time in a mode; the saving is against the step's
+    /// own power, at the pose's mode powers.
+    fn flexible_hold_modes(&mut self, o: usize) {
+        let op = &self.f.cell.operations[o];
+        let OperationKind::Hold {
+            duration,
+            longest,
+            power,
+        } = op.kind
+        else {
+            return;
+        };
+        if longest <= duration {
+            return;
+        }
+        let robot = &self.f.cell.robots[op.robot.0];
+        let interval = Interval {
+            label: op.qualified_name(),
+            hold: power,
+            mode_power: self.f.inputs.ops[o].mode_power.clone(),
+            longest: self.f.inputs.ops[o].max,
+            bounds: vec![Expr::from(self.dur[o])],
+        };
+        mode_interval(&mut self.out, robot, interval);
     }
 
     /// Modes at home, robot `r`: with no task the whole cycle, with one task the gap from its

@@ -96,7 +96,23 @@ impl Inputs {
                 op.duration.max.unwrap_or(f64::INFINITY),
             );
             let (energy, min, max, hold_end) = match &op.kind {
-                OperationKind::Hold { duration, power } => (
+                OperationKind::Hold {
+                    duration,
+                    longest,
+                    power,
+                } if longest > duration => (
+                    OpEnergy::Given(EnergyFunction::Polynomial {
+                        terms: vec![(1, *power)],
+                        min: *duration,
+                        max: *longest,
+                    }),
+                    duration.max(lo_b),
+                    longest.min(hi_b),
+                    f64::NAN, // filled below: the pose it was entered with
+                ),
+                OperationKind::Hold {
+                    duration, power, ..
+                } => (
                     OpEnergy::Fixed {
                         duration: *duration,
                         energy: duration * power,

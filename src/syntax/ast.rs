@@ -349,10 +349,12 @@ pub struct IdleClause {
 pub enum OpKind {
     /// `move name through [..]` or `move name from "file.csv"`.
     Move(PathSpec),
-    /// `hold name 1.2 s at 80 W`.
+    /// `hold name 1.2 s at 80 W`, or `hold name 1 s .. 5 s at 80 W`.
     Hold {
-        /// Duration.
+        /// Duration (the shortest of a range).
         duration: Quantity,
+        /// The longest of a range.
+        longest: Option<Quantity>,
         /// Power.
         power: Quantity,
     },

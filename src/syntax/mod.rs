@@ -141,7 +141,10 @@ mod tests {
                 .collect::<Vec<_>>(),
             ["z1", "z2"]
         );
-        let OpKind::Hold { duration, power } = &o[0].kind else {
+        let OpKind::Hold {
+            duration, power, ..
+        } = &o[0].kind
+        else {
             panic!()
         };
         assert_eq!(

@@ -855,7 +855,7 @@ impl Builder {
     fn operation(&self, p: Pair<Rule>) -> PResult<Operation> {
         let span = self.span(&p);
         let rule = p.as_rule();
-        let mut it = self.kids(p);
+        let mut it = self.kids(p).peekable();
         let name = self.ident(self.next(&mut it, span)?);
         let kind = match rule {
             Rule::move_op => {
@@ -889,8 +889,17 @@ impl Builder {
             }
             Rule::hold_op => {
                 let duration = self.quantity(self.next(&mut it, span)?)?;
-                let power = self.quantity(self.next(&mut it, span)?)?;
-                OpKind::Hold { duration, power }
+                let mut power = self.quantity(self.next(&mut it, span)?)?;
+                let mut longest = None;
+                if let Some(q) = it.next_if(|q| q.as_rule() == Rule::quantity) {
+                    longest = Some(power);
+                    power = self.quantity(q)?;
+                }
+                OpKind::Hold {
+                    duration,
+                    longest,
+                    power,
+                }
             }
             Rule::given_op => {
                 let e = self.next(&mut it, span)?;
