@@ -796,10 +796,11 @@ fn the_files_grid_ranges_are_the_dps() {
     }
 }
 
-/// Same input and options: the same LP and results.json byte for byte, run after run, at one
-/// thread or several. Across thread counts the LP is the same and so are the energy, the
-/// bound and the status; HiGHS may break a tie between equally good schedules differently
-/// (docs/scheduling.md, Reproducibility), so the schedule itself is compared at a fixed count.
+/// Same input and options: the same LP and results.json byte for byte, run after run and at
+/// any thread count. The generated cell has equally good schedules (gap 0, different orders,
+/// the same energy) between which HiGHS's multi-threaded search chose by the thread count
+/// before each HiGHS solve ran on one thread; a sweep's bounds solved side by side give the
+/// sweep of one thread.
 #[test]
 fn lp_and_json_are_byte_identical_across_runs_and_threads() {
     let generated = tmp("repro.cell");
@@ -810,9 +811,9 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
     .unwrap();
     // The DP cell (2.8 s a solve in the debug build) with fewer runs.
     let cells: [(PathBuf, &[&str], usize); 3] = [
-        (root("tests/cells/press-given.cell"), &["1", "2", "4"], 2),
-        (root("examples/two-robots.cell"), &["1", "4"], 1),
-        (generated.clone(), &["1", "2", "4"], 2),
+        (root("tests/cells/press-given.cell"), &["1", "2", "4"], 1),
+        (root("examples/two-robots.cell"), &["1", "4"], 0),
+        (generated.clone(), &["1", "2", "4"], 1),
     ];
     for (cell, thread_counts, reps) in &cells {
         let run = |args: &[&str], threads: &str| {
@@ -827,13 +828,14 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
         };
         let lp = run(&["compile"], "1");
         assert!(lp.len() > 1000);
-        let mut energy = None;
+        let json = run(&["solve", "--json"], "1");
+        let r: Results = serde_json::from_slice(&json).unwrap();
+        assert_eq!(r.solver.status, SolveStatus::Optimal, "{}", cell.display());
         for &threads in *thread_counts {
-            let json = run(&["solve", "--json"], threads);
-            for _ in 0..*reps {
+            for _ in 0..=*reps {
                 assert!(
                     run(&["solve", "--json"], threads) == json,
-                    "{}: results.json differs between runs at {threads} threads",
+                    "{}: results.json differs at {threads} threads",
                     cell.display()
                 );
             }
@@ -842,16 +844,21 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
                 "{}: the LP differs with {threads} threads",
                 cell.display()
             );
-            let r: Results = serde_json::from_slice(&json).unwrap();
-            let e = (r.energy.total_j.0, r.cycle.bound_s.0, r.solver.status);
-            assert_eq!(
-                *energy.get_or_insert(e),
-                e,
-                "{}: {threads} threads",
-                cell.display()
-            );
         }
     }
+    let sweep = |threads: &str| {
+        let o = cellc()
+            .args(["sweep", "--json", "--step", "10%", "--to", "130%"])
+            .arg(&generated)
+            .args(["--threads", threads])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        o.stdout
+    };
+    let one = sweep("1");
+    assert!(one.len() > 500);
+    assert!(sweep("2") == one, "the sweep differs at 2 threads");
     let _ = std::fs::remove_file(&generated);
 }
 

@@ -50,7 +50,8 @@ pub struct SolverArgs {
     /// Relative MIP gap at which to stop (0.0001 = 0.01 %), ≥ 0.
     #[arg(long, value_parser = parse_gap, allow_negative_numbers = true)]
     pub gap: Option<f64>,
-    /// Solver threads, 1..1024.
+    /// Worker threads for independent solves side by side (a sweep's bounds, the baseline),
+    /// 1..1024; the result is the same at any count (each HiGHS solve runs on one thread).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=crate::lower::MAX_THREADS as i64))]
     pub threads: Option<u16>,
     /// Solver random seed, 0..4294967295.
@@ -372,20 +373,40 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
     let mc = schedule::min_cycle(&cell, &inp, &budget.left(&opts))
         .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
     let seconds = schedule::compile::bound_seconds(bound, mc.seconds);
-    let sched = schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts))
-        .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
-    let baseline = if scaling != Scaling::None && super::signal::received().is_none() {
-        let inp0 = inputs(&cell, &curves, Scaling::None)?;
-        schedule::solve_at(&cell, &inp0, seconds, &mc, &budget.left(&opts)).ok()
+    let energy = || schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts));
+    let (sched, baseline) = if scaling == Scaling::None {
+        (energy(), None)
     } else {
-        None
+        let inp0 = inputs(&cell, &curves, Scaling::None)?;
+        let base = || schedule::solve_at(&cell, &inp0, seconds, &mc, &budget.left(&opts)).ok();
+        if opts.solver.threads == Some(1) {
+            let sched = energy();
+            let skip = sched.is_err() || super::signal::received().is_some();
+            (sched, if skip { None } else { base() })
+        } else {
+            let (sched, base) = pool(&opts)?.join(energy, base);
+            (sched, base)
+        }
     };
+    let sched = sched.map_err(|e| solve_err(&cell, &budget.whole(e)))?;
+    // Interrupted, the baseline is left out (it stopped too, at whatever it had).
+    let baseline = baseline.filter(|_| super::signal::received().is_none());
     Ok(Solved {
         cell,
         scaling,
         schedule: sched,
         baseline,
     })
+}
+
+/// A pool of the worker threads of `opts` ([`SolveOptions::threads`]; `None`: one per core)
+/// for solves side by side; each HiGHS solve in it runs on one thread, so the results do not
+/// depend on the count.
+pub fn pool(opts: &ScheduleOptions) -> Result<rayon::ThreadPool, CliError> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.solver.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::message(format!("cannot start worker threads: {e}")))
 }
 
 /// A scheduling error, or [`CliError::Interrupted`] when a signal stopped the solve before it

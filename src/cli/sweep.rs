@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use super::out;
 use super::outdir::OutDir;
-use super::solve::{Budget, SolverArgs, inputs, motion_curves, sched_err, solve_err};
+use super::solve::{Budget, SolverArgs, inputs, motion_curves, pool, sched_err, solve_err};
 use super::{CliError, CmdResult};
 use crate::report::json::{self, SweepStatus};
 use crate::report::sweep::{self, Point, SCALINGS};
@@ -102,10 +102,11 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
     let mc = schedule::min_cycle(&cell, &inps[0], &budget.left(&opts))
         .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
     let bar = indicatif::ProgressBar::new((n * 3) as u64);
-    let mut points = Vec::with_capacity(n);
-    for k in 0..n {
+    // The bounds side by side on the worker threads, collected in order: each solve is
+    // independent and deterministic, so the points do not depend on the thread count.
+    let solve_point = |k: usize| -> Result<Option<Point>, CliError> {
         if super::signal::received().is_some() {
-            break;
+            return Ok(None);
         }
         let ratio = from + step * k as f64;
         let bound = ratio * mc.seconds;
@@ -126,18 +127,42 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
                 Err(schedule::ScheduleError::BelowMinimum { .. }) => {
                     status[j] = SweepStatus::Infeasible
                 }
-                Err(_) if super::signal::received().is_some() => break,
+                Err(_) if super::signal::received().is_some() => return Ok(None),
                 Err(e) => return Err(sched_err(&cell, &budget.whole(e))),
             }
             bar.inc(1);
         }
-        points.push(Point {
+        Ok(Some(Point {
             ratio,
             bound,
             energy,
             process,
             status,
-        });
+        }))
+    };
+    let solved: Vec<Result<Option<Point>, CliError>> = if opts.solver.threads == Some(1) {
+        let mut v = Vec::with_capacity(n);
+        for k in 0..n {
+            let p = solve_point(k);
+            let stop = !matches!(p, Ok(Some(_)));
+            v.push(p);
+            if stop {
+                break;
+            }
+        }
+        v
+    } else {
+        use rayon::prelude::*;
+        pool(&opts)?.install(|| (0..n).into_par_iter().map(solve_point).collect())
+    };
+    // Up to the first bound a signal stopped (the points before it are whole); the first
+    // error in bound order.
+    let mut points = Vec::with_capacity(n);
+    for p in solved {
+        match p? {
+            Some(p) => points.push(p),
+            None => break,
+        }
     }
     bar.finish_and_clear();
     Ok((cell, mc.seconds, points))

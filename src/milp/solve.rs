@@ -1,11 +1,12 @@
 //! The HiGHS back end: a [`Problem`] and its [`SolveOptions`] in, a [`MilpSolution`] out.
 //!
-//! Options map to HiGHS options `time_limit`, `mip_rel_gap`, `threads`, `random_seed` and
-//! `output_flag`/`log_to_console` ([`SolveOptions::log`]); `presolve` is off, and
+//! Options map to HiGHS options `time_limit`, `mip_rel_gap`, `random_seed` and
+//! `output_flag`/`log_to_console` ([`SolveOptions::log`]); `threads` is always 1 (see
+//! [`SolveOptions::threads`]), `presolve` is off, and
 //! `mip_heuristic_run_rins` below 200 free integer columns; [`SolveOptions::highs`] sets further
 //! options by name, after these. An option HiGHS rejects is a [`SolveError`] that names it. The
 //! best bound is HiGHS's info value `mip_dual_bound` (read with `double_info_value`, which the
-//! `highs` crate exposes), the gap its `mip_gap`. HiGHS with a fixed seed and thread count is
+//! `highs` crate exposes), the gap its `mip_gap`. HiGHS with a fixed seed on one thread is
 //! deterministic, so the same problem gives the same solution.
 
 use std::ffi::CString;
@@ -29,7 +30,11 @@ pub struct SolveOptions {
     pub time_limit: Option<f64>,
     /// Relative MIP gap at which to stop.
     pub gap: f64,
-    /// Threads (`None`: HiGHS decides).
+    /// Worker threads for independent solves run side by side (the bounds of a sweep, the
+    /// baseline beside the energy solve; `None`: one per core). One HiGHS solve always runs on
+    /// one thread: HiGHS's MIP uses more only for symmetry detection and clique-table queries,
+    /// and with them its search, and so the schedule it returns within the gap, depends on the
+    /// count (`docs/scheduling.md`, Reproducibility); on one thread it does not.
     pub threads: Option<usize>,
     /// Random seed.
     pub seed: u32,
@@ -323,9 +328,8 @@ impl SolveOptions {
                 i32::try_from(nodes).unwrap_or(i32::MAX),
             )?;
         }
-        if let Some(th) = self.threads {
-            set(model, "threads", i32::try_from(th.max(1)).unwrap_or(1))?;
-        }
+        // One thread whatever `self.threads` says: the result must not depend on it.
+        set(model, "threads", 1)?;
         set(model, "random_seed", i32::try_from(self.seed).unwrap_or(0))?;
         // HiGHS's presolve off: on the schedule MILPs it costs more than it saves (case study
         // 2.35 s -> 1.01 s CPU). RINS off on small MILPs, where its sub-MIP costs as much as
