@@ -951,3 +951,99 @@ fn at_most_a_hundred_diagnostics_are_shown_then_a_count() {
         "{r}"
     );
 }
+
+// A new round of hostile testing (2026-12-15): what it found, each fixed.
+
+/// Arguments of the command line reach stderr in error messages: a file name, a cycle bound or
+/// an operation with an escape sequence must not drive the terminal.
+#[test]
+fn control_characters_of_the_command_line_never_reach_the_terminal() {
+    let esc = "\u{1b}[2J\u{7}\u{9b}";
+    let runs: [Vec<String>; 4] = [
+        vec!["check".into(), format!("no{esc}such.cell")],
+        vec![
+            "solve".into(),
+            "tests/cells/press-given.cell".into(),
+            "--cycle".into(),
+            format!("1{esc}"),
+        ],
+        vec![
+            "energy".into(),
+            "tests/cells/press-given.cell".into(),
+            "--op".into(),
+            format!("x{esc}"),
+        ],
+        vec!["fmt".into(), format!("{esc}.cell")],
+    ];
+    for args in runs {
+        let o = cellc().args(&args).output().unwrap();
+        no_panic(&o);
+        assert!(matches!(o.status.code(), Some(1 | 2)), "{args:?}");
+        let e = stderr(&o);
+        assert!(e.contains("error"), "{e}");
+        assert!(
+            !e.chars().any(|c| c.is_control() && c != '\n' && c != '\t'),
+            "{args:?}: {e:?}"
+        );
+    }
+}
+
+/// `--segments 2147483648` on a dataset made the MILP allocate 343 GB and abort (exit 134);
+/// `energy --exact --at 1e308` printed an infinite energy. Both are bounded, exit 2, with
+/// the bound in the message.
+#[test]
+fn dataset_segments_and_exact_durations_are_bounded() {
+    for n in ["2147483648", "4294967296", "1001", "0"] {
+        let o = cellc()
+            .args(["solve", "tests/fixtures/datasets/order.xml", "--segments", n])
+            .output()
+            .unwrap();
+        no_panic(&o);
+        assert_eq!(o.status.code(), Some(2), "{n}: {}", stderr(&o));
+        assert!(stderr(&o).contains("1..1000"), "{}", stderr(&o));
+    }
+    let grid = ["--n-t", "40", "--n-tau", "12", "--n-nu", "12"];
+    for at in ["1e308", "1e20", "10001x"] {
+        let at = at.trim_end_matches('x');
+        let o = cellc()
+            .args(["energy", "examples/one-robot.cell", "--op", "puma.reach"])
+            .args(grid)
+            .args(["--exact", "--at", at])
+            .output()
+            .unwrap();
+        no_panic(&o);
+        assert_eq!(o.status.code(), Some(2), "{at}: {}", stderr(&o));
+        assert!(stderr(&o).contains("at most 1e4 × T0"), "{}", stderr(&o));
+    }
+}
+
+/// Every command `cellc --help` lists, asked with `--help` and with `help CMD`, ends with the
+/// exit codes (a command added later is covered too).
+#[test]
+fn every_listed_command_documents_the_exit_codes() {
+    let top = cellc().arg("--help").output().unwrap();
+    let text = String::from_utf8_lossy(&top.stdout).into_owned();
+    let commands: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|&c| c != "help")
+        .collect();
+    assert!(commands.len() >= 11, "{commands:?}");
+    let codes = ["0 success", "1 invalid input", "2 bad command line", "130/143"];
+    for cmd in commands {
+        for args in [vec![cmd, "--help"], vec!["help", cmd]] {
+            let o = cellc().args(&args).output().unwrap();
+            assert_eq!(o.status.code(), Some(0), "{args:?}");
+            let help = String::from_utf8_lossy(&o.stdout);
+            for code in codes {
+                assert!(help.contains(code), "{args:?} lacks `{code}`");
+            }
+        }
+    }
+    for code in codes {
+        assert!(text.contains(code), "cellc --help lacks `{code}`");
+    }
+}

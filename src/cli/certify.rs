@@ -27,6 +27,11 @@ pub struct Row {
     pub exact: Result<ExactSolution, String>,
 }
 
+/// The longest `--at` duration, a multiple of T0: the SOCP solves reliably far beyond it (1e6 s
+/// on `examples/one-robot.cell`), stops without a solution at 1e12 s, and its energy (rest at
+/// the end pose at the holding power) overflows to infinity at 1e308 s.
+pub const MAX_AT_T0: f64 = 1e4;
+
 /// Durations of the report: the scheduler's PWL breakpoints of the DP curve (with the cell's
 /// tolerance), then `at` (seconds, or `NNN%` of T0), sorted.
 pub fn durations(
@@ -60,6 +65,12 @@ pub fn durations(
         if !(v.is_finite() && v > 0.0) {
             return Err(CliError::Usage(format!(
                 "--at {text}: not a positive duration"
+            )));
+        }
+        if v > MAX_AT_T0 * curves.t0 {
+            return Err(CliError::Usage(format!(
+                "--at {text}: at most {MAX_AT_T0:e} × T0 ({:.4e} s) is compared",
+                MAX_AT_T0 * curves.t0
             )));
         }
         out.push(v);
@@ -98,6 +109,14 @@ pub fn table(name: &str, t0: f64, segments: usize, rows: &[Row]) -> String {
     );
     for r in rows {
         match &r.exact {
+            Ok(x) if !(x.energy.is_finite() && x.lower_bound.is_finite()) => {
+                let _ = writeln!(
+                    s,
+                    "  {:>7.3} {:>8.4}  the conic solver returned a non-finite energy",
+                    r.t_f / t0,
+                    r.t_f
+                );
+            }
             Ok(x) => {
                 let pct = |a: f64, b: f64| {
                     if a.is_finite() && b.abs() > 0.0 {

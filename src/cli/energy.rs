@@ -74,7 +74,8 @@ pub struct Args {
     /// duration): at the scheduler's breakpoints and at every `--at`.
     #[arg(long, conflicts_with_all = ["csv", "json", "plot"])]
     pub exact: bool,
-    /// Durations for `--exact`, in seconds (`0.8s`, `750ms`) or percent of T0 (`150%`).
+    /// Durations for `--exact`, in seconds (`0.8s`, `750ms`) or percent of T0 (`150%`), at
+    /// most 10⁴ × T0.
     #[arg(long, value_delimiter = ',', requires = "exact")]
     pub at: Vec<String>,
     /// DP grid overrides.

@@ -33,10 +33,26 @@ pub fn write_to(w: &mut impl Write, text: &str) -> Result<(), CliError> {
         })
 }
 
-/// Writes `text` to stderr, ignoring failure.
+/// Writes `text` to stderr, ignoring failure; control characters other than line feeds and
+/// tabs (which a terminal obeys: `cellc check $'\e[2J.cell'`) shown as U+FFFD.
 pub fn eprint(text: &str) {
     let mut err = std::io::stderr().lock();
-    let _ = err.write_all(text.as_bytes()).and_then(|()| err.flush());
+    let _ = err
+        .write_all(terminal_safe(text).as_bytes())
+        .and_then(|()| err.flush());
+}
+
+/// `text` with every control character but `\n` and `\t` replaced by U+FFFD.
+pub fn terminal_safe(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() && c != '\n' && c != '\t' {
+                '\u{fffd}'
+            } else {
+                c
+            }
+        })
+        .collect()
 }
 
 /// [`eprint`] followed by a newline.

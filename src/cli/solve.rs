@@ -228,9 +228,23 @@ pub struct Args {
     #[arg(long, value_name = "PERCENT")]
     pub pwl: Option<f64>,
     /// A dataset (`.xml`): instead of `--pwl`, N equal segments per movement (as the published
-    /// tool's `--number-of-segments`).
-    #[arg(long, value_name = "N", conflicts_with = "pwl")]
+    /// tool's `--number-of-segments`), 1..1000.
+    #[arg(long, value_name = "N", conflicts_with = "pwl", value_parser = parse_segments)]
     pub segments: Option<usize>,
+}
+
+/// The most `--segments` per movement: 1000 solve `tests/fixtures/datasets/order.xml` in
+/// 0.2 s; 2³¹ made the model allocate 343 GB and abort.
+pub const MAX_SEGMENTS: usize = 1000;
+
+/// `--segments`: a whole number 1..[`MAX_SEGMENTS`].
+fn parse_segments(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_SEGMENTS).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "`{text}` is not a number of segments 1..{MAX_SEGMENTS}"
+        )),
+    }
 }
 
 /// Parses a cycle bound: `95s`, `95 s`, `1500ms`, `2min`, `110%min`, `110% min`, `110%`.
@@ -473,7 +487,7 @@ pub fn run(args: &Args) -> CmdResult {
             s.baseline.as_ref(),
         ))?;
         if let Some(path) = &args.out {
-            out::println(&format!("wrote {}", path.display()))?;
+            out::println(&format!("wrote {}", out::terminal_safe(&path.display().to_string())))?;
         }
     }
     if let Some(sig) = signal {
