@@ -995,7 +995,12 @@ fn control_characters_of_the_command_line_never_reach_the_terminal() {
 fn dataset_segments_and_exact_durations_are_bounded() {
     for n in ["2147483648", "4294967296", "1001", "0"] {
         let o = cellc()
-            .args(["solve", "tests/fixtures/datasets/order.xml", "--segments", n])
+            .args([
+                "solve",
+                "tests/fixtures/datasets/order.xml",
+                "--segments",
+                n,
+            ])
             .output()
             .unwrap();
         no_panic(&o);
@@ -1032,7 +1037,12 @@ fn every_listed_command_documents_the_exit_codes() {
         .filter(|&c| c != "help")
         .collect();
     assert!(commands.len() >= 11, "{commands:?}");
-    let codes = ["0 success", "1 invalid input", "2 bad command line", "130/143"];
+    let codes = [
+        "0 success",
+        "1 invalid input",
+        "2 bad command line",
+        "130/143",
+    ];
     for cmd in commands {
         for args in [vec![cmd, "--help"], vec!["help", cmd]] {
             let o = cellc().args(&args).output().unwrap();
@@ -1046,4 +1056,43 @@ fn every_listed_command_documents_the_exit_codes() {
     for code in codes {
         assert!(text.contains(code), "cellc --help lacks `{code}`");
     }
+}
+
+/// `--node-limit N` is a work limit: a run stopped by it is the same on every run and at every
+/// thread count (unlike a time limit), exits 0 with status `node_limit`, and its schedule and
+/// bound bracket the optimum found without the limit.
+#[test]
+fn a_node_limit_stops_the_same_way_every_time() {
+    let cell = tmp("nodes.cell");
+    std::fs::write(&cell, common::gen_cell::given_cell(5, 2, 3, 4, "110% min")).unwrap();
+    let run = |extra: &[&str]| {
+        let o = cellc()
+            .args(["solve", "--json", "--cycle", "7.3s"])
+            .arg(&cell)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{extra:?}: {}", stderr(&o));
+        o.stdout
+    };
+    let limited = run(&["--node-limit", "1"]);
+    assert!(run(&["--node-limit", "1", "--threads", "2"]) == limited);
+    assert!(run(&["--node-limit", "1"]) == limited);
+    let r: Results = serde_json::from_slice(&limited).unwrap();
+    let best: Results = serde_json::from_slice(&run(&[])).unwrap();
+    assert_eq!(best.solver.status, SolveStatus::Optimal);
+    assert_eq!(
+        r.solver.status,
+        SolveStatus::Stopped(cellc::milp::Limit::Nodes)
+    );
+    let (obj, bound, opt) = (
+        r.solver.objective_j.0,
+        r.solver.best_bound_j.0,
+        best.solver.objective_j.0,
+    );
+    assert!(
+        bound <= opt + 1e-6 && opt <= obj + 1e-6 && obj > bound,
+        "{bound} <= {opt} <= {obj}"
+    );
+    let _ = std::fs::remove_file(&cell);
 }

@@ -158,7 +158,7 @@ pub mod exit {
     }
 
     /// The text every command's `--help` ends with.
-    pub const HELP: &str = "Exit codes: 0 success (also a solve stopped by --time-limit with a \
+    pub const HELP: &str = "Exit codes: 0 success (also a solve stopped by --time-limit or --node-limit with a \
         schedule: see its status and gap), 1 invalid input or failure, 2 bad command line, \
         130/143 interrupted by SIGINT/SIGTERM (the best schedule found so far is written \
         first).";

@@ -57,6 +57,11 @@ pub struct SolverArgs {
     /// Solver random seed, 0..4294967295.
     #[arg(long)]
     pub seed: Option<u32>,
+    /// Branch-and-bound nodes per MILP solve, 1..2147483647: a work limit that, unlike
+    /// --time-limit, gives the same result on any machine. A run stopped by it with a schedule
+    /// exits 0 with status `node_limit` and its gap.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=i32::MAX as u64))]
+    pub node_limit: Option<u64>,
 }
 
 /// `--time-limit`: seconds, finite and > 0 (as the file's `solver { time_limit }`).
@@ -125,6 +130,7 @@ impl SolverArgs {
             gap: self.gap.unwrap_or(s.gap),
             threads: self.threads.map(usize::from).or(s.threads),
             seed: self.seed.unwrap_or(s.seed),
+            max_nodes: self.node_limit,
             interrupt: Some(super::signal::interrupt()),
             ..SolveOptions::default()
         });
@@ -487,7 +493,10 @@ pub fn run(args: &Args) -> CmdResult {
             s.baseline.as_ref(),
         ))?;
         if let Some(path) = &args.out {
-            out::println(&format!("wrote {}", out::terminal_safe(&path.display().to_string())))?;
+            out::println(&format!(
+                "wrote {}",
+                out::terminal_safe(&path.display().to_string())
+            ))?;
         }
     }
     if let Some(sig) = signal {

@@ -193,7 +193,10 @@ pub fn run(args: &Args) -> CmdResult {
     } else {
         out::print(&sweep::table(&cell.name, min, &points))?;
         if let Some(path) = &args.out {
-            out::println(&format!("wrote {}", out::terminal_safe(&path.display().to_string())))?;
+            out::println(&format!(
+                "wrote {}",
+                out::terminal_safe(&path.display().to_string())
+            ))?;
         }
     }
     match signal {

@@ -38,6 +38,9 @@ pub struct SolveOptions {
     pub threads: Option<usize>,
     /// Random seed.
     pub seed: u32,
+    /// Branch-and-bound nodes per solve (HiGHS's `mip_max_nodes`; `None`: no limit): a work
+    /// limit that, unlike `time_limit`, does not depend on the machine's speed or load.
+    pub max_nodes: Option<u64>,
     /// Show HiGHS's own log on stdout (and the scheduler's one line per sub-solve on stderr).
     pub log: bool,
     /// Further HiGHS options, set after cellc's own (so they may override them).
@@ -124,6 +127,7 @@ impl Default for SolveOptions {
             gap: 1e-4,
             threads: Some(1),
             seed: 0,
+            max_nodes: None,
             log: false,
             highs: Vec::new(),
             interrupt: None,
@@ -434,6 +438,10 @@ impl Problem {
             .iter()
             .filter(|c| c.kind != VarKind::Continuous && c.lower < c.upper)
             .count();
+        let max_nodes = match (max_nodes, opts.max_nodes) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
         opts.apply(&mut model, free_integer, max_nodes)?;
         self.set_start(&mut model, start);
         if let Some(i) = &opts.interrupt {
