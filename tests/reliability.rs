@@ -1096,3 +1096,56 @@ fn a_node_limit_stops_the_same_way_every_time() {
     );
     let _ = std::fs::remove_file(&cell);
 }
+
+/// An output file (`-o`, `--output`, `--plot`) that is not a regular file was renamed over: a
+/// FIFO or a device (as root, `/dev/full` itself) became a regular file and the command exited
+/// 0; a symbolic link became a file. Now a FIFO gets the bytes and a link its target's.
+#[test]
+fn output_files_that_are_not_regular_files_are_written_in_place() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = tmp("special");
+    std::fs::create_dir_all(&dir).unwrap();
+    let given = "tests/cells/press-given.cell";
+    let lp = cellc().args(["compile", given]).output().unwrap().stdout;
+    assert!(lp.len() > 1000);
+    let fifo = dir.join("model.fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || std::fs::read(fifo).unwrap())
+        };
+        let o = cellc()
+            .args(["compile", given, "-o"])
+            .arg(&fifo)
+            .output()
+            .unwrap();
+        let still_fifo = std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo();
+        assert!(still_fifo, "the FIFO was replaced: {}", stderr(&o));
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert!(reader.join().unwrap() == lp, "the FIFO did not get the LP");
+    } else {
+        eprintln!("note: no mkfifo; the FIFO case skipped");
+    }
+    let target = dir.join("real.lp");
+    std::fs::write(&target, b"old").unwrap();
+    let link = dir.join("link.lp");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let o = cellc()
+        .args(["compile", given, "-o"])
+        .arg(&link)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(std::fs::read(&target).unwrap() == lp);
+    let _ = std::fs::remove_dir_all(&dir);
+}

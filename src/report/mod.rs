@@ -7,7 +7,19 @@ use std::path::Path;
 
 /// Writes `bytes` to `path` atomically: to a temporary file beside it, then renamed over it, so
 /// that a reader never sees a half-written file and a failed run leaves no partial output.
+/// A symbolic link is followed (the file it names is replaced, the link kept). What is not a
+/// regular file (`/dev/stdout`, `/dev/full`, a FIFO) is written in place: renamed over, it was
+/// replaced by a regular file (as root, `/dev/full` itself) and the write reported done.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let resolved = match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path).ok(),
+        _ => None,
+    };
+    let path = resolved.as_deref().unwrap_or(path);
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        let mut f = std::fs::OpenOptions::new().write(true).open(path)?;
+        return f.write_all(bytes).and_then(|()| f.flush());
+    }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
