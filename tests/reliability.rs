@@ -57,7 +57,9 @@ fn closed_stdout(args: &[&str]) -> Output {
 fn a_closed_stdout_ends_every_printing_command_quietly() {
     let one = "examples/one-robot.cell";
     let given = "tests/cells/press-given.cell";
-    let runs: [&[&str]; 9] = [
+    let runs: [&[&str]; 11] = [
+        &["--help"],
+        &["help", "solve"],
         &["energy", one, "--csv", "--n-t", "200"],
         &["energy", one, "--n-t", "200"],
         &["energy", one, "--json", "--n-t", "200"],
@@ -82,10 +84,15 @@ fn a_full_disk_on_stdout_is_an_error_with_exit_1() {
         eprintln!("note: no /dev/full on this system; skipped");
         return;
     };
-    let runs: [&[&str]; 3] = [
+    // `--help` and `--version` too: clap's own exit ignored the error and exited 0.
+    let runs: [&[&str]; 7] = [
         &["fmt", "tests/cells/press-given.cell"],
         &["check", "tests/cells/press-given.cell"],
         &["solve", "tests/cells/press-given.cell", "--json"],
+        &["--help"],
+        &["solve", "--help"],
+        &["help", "sweep"],
+        &["--version"],
     ];
     for args in runs {
         let o = cellc()

@@ -33,6 +33,32 @@ pub fn write_to(w: &mut impl Write, text: &str) -> Result<(), CliError> {
         })
 }
 
+/// Ends the command for clap's `e`: `--help` and `--version` through [`print`] (a closed pipe
+/// exit 0, a full disk exit 1 with a message: clap's own `exit` ignores both), in colour on a
+/// terminal unless `NO_COLOR` is set; a bad command line on stderr, exit 2.
+pub fn clap_exit(e: &clap::Error) -> std::process::ExitCode {
+    use std::io::IsTerminal;
+    use std::process::ExitCode;
+    if e.use_stderr() {
+        let _ = e.print();
+        return ExitCode::from(super::exit::USAGE);
+    }
+    let styled = e.render();
+    let colour = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+    let text = if colour {
+        styled.ansi().to_string()
+    } else {
+        styled.to_string()
+    };
+    match print(&text) {
+        Ok(()) | Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprint(&err.to_string());
+            ExitCode::from(super::exit::FAILURE)
+        }
+    }
+}
+
 /// Writes `text` to stderr, ignoring failure; control characters other than line feeds and
 /// tabs (which a terminal obeys: `cellc check $'\e[2J.cell'`) shown as U+FFFD.
 pub fn eprint(text: &str) {
