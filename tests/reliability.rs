@@ -1156,3 +1156,54 @@ fn output_files_that_are_not_regular_files_are_written_in_place() {
     assert!(std::fs::read(&target).unwrap() == lp);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Ctrl-C during the DP (`energy`) ends at once with 130 and no partial output; during a
+/// sweep whose bounds run side by side (`--threads 2`), the bounds solved before it are
+/// written whole and the run exits 130.
+#[test]
+fn a_signal_during_energy_or_a_parallel_sweep_loses_nothing_half_written() {
+    let child = cellc()
+        .args(["energy", "examples/four-robot-cell.cell", "--csv"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(800));
+    kill(child.id(), "-INT");
+    let o = child.wait_with_output().unwrap();
+    no_panic(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    assert!(
+        o.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let cell = slow_cell("sweep-signal");
+    let child = cellc()
+        .args(["sweep", "--json", "--threads", "2", "--step", "10%"])
+        .arg(&cell)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(4));
+    kill(child.id(), "-INT");
+    let o = child.wait_with_output().unwrap();
+    no_panic(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    if !stderr(&o).contains("before any schedule was found") {
+        let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the sweep's JSON");
+        let points = doc["points"].as_array().unwrap();
+        // Whole points only. Every bound from 100 % of the minimum is feasible for every
+        // scaling (the minimum is the same for all), so `infeasible` can only be a scaling
+        // the signal stopped before it was solved: the point cut in half that was written.
+        for p in points {
+            for s in ["dynamic", "linear", "none"] {
+                assert!(p["energy_J"][s].as_f64().is_some(), "{p}");
+                assert_ne!(p["status"][s], "infeasible", "{p}");
+            }
+        }
+        assert!(points.len() < 6, "the sweep was not interrupted");
+    }
+    let _ = std::fs::remove_file(&cell);
+}
