@@ -404,8 +404,7 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
             let skip = sched.is_err() || super::signal::received().is_some();
             (sched, if skip { None } else { base() })
         } else {
-            let (sched, base) = pool(&opts)?.join(energy, base);
-            (sched, base)
+            pool(&opts)?.join(energy, base)
         }
     };
     let sched = sched.map_err(|e| solve_err(&cell, &budget.whole(e)))?;
