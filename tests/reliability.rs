@@ -57,7 +57,9 @@ fn closed_stdout(args: &[&str]) -> Output {
 fn a_closed_stdout_ends_every_printing_command_quietly() {
     let one = "examples/one-robot.cell";
     let given = "tests/cells/press-given.cell";
-    let runs: [&[&str]; 9] = [
+    let runs: [&[&str]; 11] = [
+        &["--help"],
+        &["help", "solve"],
         &["energy", one, "--csv", "--n-t", "200"],
         &["energy", one, "--n-t", "200"],
         &["energy", one, "--json", "--n-t", "200"],
@@ -82,10 +84,15 @@ fn a_full_disk_on_stdout_is_an_error_with_exit_1() {
         eprintln!("note: no /dev/full on this system; skipped");
         return;
     };
-    let runs: [&[&str]; 3] = [
+    // `--help` and `--version` too: clap's own exit ignored the error and exited 0.
+    let runs: [&[&str]; 7] = [
         &["fmt", "tests/cells/press-given.cell"],
         &["check", "tests/cells/press-given.cell"],
         &["solve", "tests/cells/press-given.cell", "--json"],
+        &["--help"],
+        &["solve", "--help"],
+        &["help", "sweep"],
+        &["--version"],
     ];
     for args in runs {
         let o = cellc()
@@ -796,10 +803,11 @@ fn the_files_grid_ranges_are_the_dps() {
     }
 }
 
-/// Same input and options: the same LP and results.json byte for byte, run after run, at one
-/// thread or several. Across thread counts the LP is the same and so are the energy, the
-/// bound and the status; HiGHS may break a tie between equally good schedules differently
-/// (docs/scheduling.md, Reproducibility), so the schedule itself is compared at a fixed count.
+/// Same input and options: the same LP and results.json byte for byte, run after run and at
+/// any thread count. The generated cell has equally good schedules (gap 0, different orders,
+/// the same energy) between which HiGHS's multi-threaded search chose by the thread count
+/// before each HiGHS solve ran on one thread; a sweep's bounds solved side by side give the
+/// sweep of one thread.
 #[test]
 fn lp_and_json_are_byte_identical_across_runs_and_threads() {
     let generated = tmp("repro.cell");
@@ -810,9 +818,9 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
     .unwrap();
     // The DP cell (2.8 s a solve in the debug build) with fewer runs.
     let cells: [(PathBuf, &[&str], usize); 3] = [
-        (root("tests/cells/press-given.cell"), &["1", "2", "4"], 2),
-        (root("examples/two-robots.cell"), &["1", "4"], 1),
-        (generated.clone(), &["1", "2", "4"], 2),
+        (root("tests/cells/press-given.cell"), &["1", "2", "4"], 1),
+        (root("examples/two-robots.cell"), &["1", "4"], 0),
+        (generated.clone(), &["1", "2", "4"], 1),
     ];
     for (cell, thread_counts, reps) in &cells {
         let run = |args: &[&str], threads: &str| {
@@ -827,13 +835,14 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
         };
         let lp = run(&["compile"], "1");
         assert!(lp.len() > 1000);
-        let mut energy = None;
+        let json = run(&["solve", "--json"], "1");
+        let r: Results = serde_json::from_slice(&json).unwrap();
+        assert_eq!(r.solver.status, SolveStatus::Optimal, "{}", cell.display());
         for &threads in *thread_counts {
-            let json = run(&["solve", "--json"], threads);
-            for _ in 0..*reps {
+            for _ in 0..=*reps {
                 assert!(
                     run(&["solve", "--json"], threads) == json,
-                    "{}: results.json differs between runs at {threads} threads",
+                    "{}: results.json differs at {threads} threads",
                     cell.display()
                 );
             }
@@ -842,16 +851,21 @@ fn lp_and_json_are_byte_identical_across_runs_and_threads() {
                 "{}: the LP differs with {threads} threads",
                 cell.display()
             );
-            let r: Results = serde_json::from_slice(&json).unwrap();
-            let e = (r.energy.total_j.0, r.cycle.bound_s.0, r.solver.status);
-            assert_eq!(
-                *energy.get_or_insert(e),
-                e,
-                "{}: {threads} threads",
-                cell.display()
-            );
         }
     }
+    let sweep = |threads: &str| {
+        let o = cellc()
+            .args(["sweep", "--json", "--step", "10%", "--to", "130%"])
+            .arg(&generated)
+            .args(["--threads", threads])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        o.stdout
+    };
+    let one = sweep("1");
+    assert!(one.len() > 500);
+    assert!(sweep("2") == one, "the sweep differs at 2 threads");
     let _ = std::fs::remove_file(&generated);
 }
 
@@ -943,4 +957,253 @@ fn at_most_a_hundred_diagnostics_are_shown_then_a_count() {
         r.contains("note: 200 more not shown (200 errors, 0 warnings)"),
         "{r}"
     );
+}
+
+// A new round of hostile testing (2026-12-15): what it found, each fixed.
+
+/// Arguments of the command line reach stderr in error messages: a file name, a cycle bound or
+/// an operation with an escape sequence must not drive the terminal.
+#[test]
+fn control_characters_of_the_command_line_never_reach_the_terminal() {
+    let esc = "\u{1b}[2J\u{7}\u{9b}";
+    let runs: [Vec<String>; 4] = [
+        vec!["check".into(), format!("no{esc}such.cell")],
+        vec![
+            "solve".into(),
+            "tests/cells/press-given.cell".into(),
+            "--cycle".into(),
+            format!("1{esc}"),
+        ],
+        vec![
+            "energy".into(),
+            "tests/cells/press-given.cell".into(),
+            "--op".into(),
+            format!("x{esc}"),
+        ],
+        vec!["fmt".into(), format!("{esc}.cell")],
+    ];
+    for args in runs {
+        let o = cellc().args(&args).output().unwrap();
+        no_panic(&o);
+        assert!(matches!(o.status.code(), Some(1 | 2)), "{args:?}");
+        let e = stderr(&o);
+        assert!(e.contains("error"), "{e}");
+        assert!(
+            !e.chars().any(|c| c.is_control() && c != '\n' && c != '\t'),
+            "{args:?}: {e:?}"
+        );
+    }
+}
+
+/// `--segments 2147483648` on a dataset made the MILP allocate 343 GB and abort (exit 134);
+/// `energy --exact --at 1e308` printed an infinite energy. Both are bounded, exit 2, with
+/// the bound in the message.
+#[test]
+fn dataset_segments_and_exact_durations_are_bounded() {
+    for n in ["2147483648", "4294967296", "1001", "0"] {
+        let o = cellc()
+            .args([
+                "solve",
+                "tests/fixtures/datasets/order.xml",
+                "--segments",
+                n,
+            ])
+            .output()
+            .unwrap();
+        no_panic(&o);
+        assert_eq!(o.status.code(), Some(2), "{n}: {}", stderr(&o));
+        assert!(stderr(&o).contains("1..1000"), "{}", stderr(&o));
+    }
+    let grid = ["--n-t", "40", "--n-tau", "12", "--n-nu", "12"];
+    for at in ["1e308", "1e20", "10001x"] {
+        let at = at.trim_end_matches('x');
+        let o = cellc()
+            .args(["energy", "examples/one-robot.cell", "--op", "puma.reach"])
+            .args(grid)
+            .args(["--exact", "--at", at])
+            .output()
+            .unwrap();
+        no_panic(&o);
+        assert_eq!(o.status.code(), Some(2), "{at}: {}", stderr(&o));
+        assert!(stderr(&o).contains("at most 1e4 × T0"), "{}", stderr(&o));
+    }
+}
+
+/// Every command `cellc --help` lists, asked with `--help` and with `help CMD`, ends with the
+/// exit codes (a command added later is covered too).
+#[test]
+fn every_listed_command_documents_the_exit_codes() {
+    let top = cellc().arg("--help").output().unwrap();
+    let text = String::from_utf8_lossy(&top.stdout).into_owned();
+    let commands: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|&c| c != "help")
+        .collect();
+    assert!(commands.len() >= 11, "{commands:?}");
+    let codes = [
+        "0 success",
+        "1 invalid input",
+        "2 bad command line",
+        "130/143",
+    ];
+    for cmd in commands {
+        for args in [vec![cmd, "--help"], vec!["help", cmd]] {
+            let o = cellc().args(&args).output().unwrap();
+            assert_eq!(o.status.code(), Some(0), "{args:?}");
+            let help = String::from_utf8_lossy(&o.stdout);
+            for code in codes {
+                assert!(help.contains(code), "{args:?} lacks `{code}`");
+            }
+        }
+    }
+    for code in codes {
+        assert!(text.contains(code), "cellc --help lacks `{code}`");
+    }
+}
+
+/// `--node-limit N` is a work limit: a run stopped by it is the same on every run and at every
+/// thread count (unlike a time limit), exits 0 with status `node_limit`, and its schedule and
+/// bound bracket the optimum found without the limit.
+#[test]
+fn a_node_limit_stops_the_same_way_every_time() {
+    let cell = tmp("nodes.cell");
+    std::fs::write(&cell, common::gen_cell::given_cell(5, 2, 3, 4, "110% min")).unwrap();
+    let run = |extra: &[&str]| {
+        let o = cellc()
+            .args(["solve", "--json", "--cycle", "7.3s"])
+            .arg(&cell)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{extra:?}: {}", stderr(&o));
+        o.stdout
+    };
+    let limited = run(&["--node-limit", "1"]);
+    assert!(run(&["--node-limit", "1", "--threads", "2"]) == limited);
+    assert!(run(&["--node-limit", "1"]) == limited);
+    let r: Results = serde_json::from_slice(&limited).unwrap();
+    let best: Results = serde_json::from_slice(&run(&[])).unwrap();
+    assert_eq!(best.solver.status, SolveStatus::Optimal);
+    assert_eq!(
+        r.solver.status,
+        SolveStatus::Stopped(cellc::milp::Limit::Nodes)
+    );
+    let (obj, bound, opt) = (
+        r.solver.objective_j.0,
+        r.solver.best_bound_j.0,
+        best.solver.objective_j.0,
+    );
+    assert!(
+        bound <= opt + 1e-6 && opt <= obj + 1e-6 && obj > bound,
+        "{bound} <= {opt} <= {obj}"
+    );
+    let _ = std::fs::remove_file(&cell);
+}
+
+/// An output file (`-o`, `--output`, `--plot`) that is not a regular file was renamed over: a
+/// FIFO or a device (as root, `/dev/full` itself) became a regular file and the command exited
+/// 0; a symbolic link became a file. Now a FIFO gets the bytes and a link its target's.
+#[test]
+fn output_files_that_are_not_regular_files_are_written_in_place() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = tmp("special");
+    std::fs::create_dir_all(&dir).unwrap();
+    let given = "tests/cells/press-given.cell";
+    let lp = cellc().args(["compile", given]).output().unwrap().stdout;
+    assert!(lp.len() > 1000);
+    let fifo = dir.join("model.fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || std::fs::read(fifo).unwrap())
+        };
+        let o = cellc()
+            .args(["compile", given, "-o"])
+            .arg(&fifo)
+            .output()
+            .unwrap();
+        let still_fifo = std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo();
+        assert!(still_fifo, "the FIFO was replaced: {}", stderr(&o));
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert!(reader.join().unwrap() == lp, "the FIFO did not get the LP");
+    } else {
+        eprintln!("note: no mkfifo; the FIFO case skipped");
+    }
+    let target = dir.join("real.lp");
+    std::fs::write(&target, b"old").unwrap();
+    let link = dir.join("link.lp");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let o = cellc()
+        .args(["compile", given, "-o"])
+        .arg(&link)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(std::fs::read(&target).unwrap() == lp);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Ctrl-C during the DP (`energy`) ends at once with 130 and no partial output; during a
+/// sweep whose bounds run side by side (`--threads 2`), the bounds solved before it are
+/// written whole and the run exits 130.
+#[test]
+fn a_signal_during_energy_or_a_parallel_sweep_loses_nothing_half_written() {
+    let child = cellc()
+        .args(["energy", "examples/four-robot-cell.cell", "--csv"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(800));
+    kill(child.id(), "-INT");
+    let o = child.wait_with_output().unwrap();
+    no_panic(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    assert!(
+        o.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let cell = slow_cell("sweep-signal");
+    let child = cellc()
+        .args(["sweep", "--json", "--threads", "2", "--step", "10%"])
+        .arg(&cell)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(4));
+    kill(child.id(), "-INT");
+    let o = child.wait_with_output().unwrap();
+    no_panic(&o);
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    if !stderr(&o).contains("before any schedule was found") {
+        let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the sweep's JSON");
+        let points = doc["points"].as_array().unwrap();
+        // Whole points only. Every bound from 100 % of the minimum is feasible for every
+        // scaling (the minimum is the same for all), so `infeasible` can only be a scaling
+        // the signal stopped before it was solved: the point cut in half that was written.
+        for p in points {
+            for s in ["dynamic", "linear", "none"] {
+                assert!(p["energy_J"][s].as_f64().is_some(), "{p}");
+                assert_ne!(p["status"][s], "infeasible", "{p}");
+            }
+        }
+        assert!(points.len() < 6, "the sweep was not interrupted");
+    }
+    let _ = std::fs::remove_file(&cell);
 }

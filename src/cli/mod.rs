@@ -161,7 +161,7 @@ pub mod exit {
     }
 
     /// The text every command's `--help` ends with.
-    pub const HELP: &str = "Exit codes: 0 success (also a solve stopped by --time-limit with a \
+    pub const HELP: &str = "Exit codes: 0 success (also a solve stopped by --time-limit or --node-limit with a \
         schedule: see its status and gap), 1 invalid input or failure, 2 bad command line, \
         130/143 interrupted by SIGINT/SIGTERM (the best schedule found so far is written \
         first).";
@@ -268,9 +268,12 @@ pub fn command() -> clap::Command {
 
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
-    let cli = match Cli::from_arg_matches(&command().get_matches()) {
+    let cli = match command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m))
+    {
         Ok(cli) => cli,
-        Err(e) => e.exit(),
+        Err(e) => return out::clap_exit(&e),
     };
     signal::install();
     let result = match &cli.command {

@@ -50,12 +50,18 @@ pub struct SolverArgs {
     /// Relative MIP gap at which to stop (0.0001 = 0.01 %), ≥ 0.
     #[arg(long, value_parser = parse_gap, allow_negative_numbers = true)]
     pub gap: Option<f64>,
-    /// Solver threads, 1..1024.
+    /// Worker threads for independent solves side by side (a sweep's bounds, the baseline),
+    /// 1..1024; the result is the same at any count (each HiGHS solve runs on one thread).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..=crate::lower::MAX_THREADS as i64))]
     pub threads: Option<u16>,
     /// Solver random seed, 0..4294967295.
     #[arg(long)]
     pub seed: Option<u32>,
+    /// Branch-and-bound nodes per MILP solve, 1..2147483647: a work limit that, unlike
+    /// --time-limit, gives the same result on any machine. A run stopped by it with a schedule
+    /// exits 0 with status `node_limit` and its gap.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=i32::MAX as u64))]
+    pub node_limit: Option<u64>,
 }
 
 /// `--time-limit`: seconds, finite and > 0 (as the file's `solver { time_limit }`).
@@ -124,6 +130,7 @@ impl SolverArgs {
             gap: self.gap.unwrap_or(s.gap),
             threads: self.threads.map(usize::from).or(s.threads),
             seed: self.seed.unwrap_or(s.seed),
+            max_nodes: self.node_limit,
             interrupt: Some(super::signal::interrupt()),
             ..SolveOptions::default()
         });
@@ -227,9 +234,23 @@ pub struct Args {
     #[arg(long, value_name = "PERCENT")]
     pub pwl: Option<f64>,
     /// A dataset (`.xml`): instead of `--pwl`, N equal segments per movement (as the published
-    /// tool's `--number-of-segments`).
-    #[arg(long, value_name = "N", conflicts_with = "pwl")]
+    /// tool's `--number-of-segments`), 1..1000.
+    #[arg(long, value_name = "N", conflicts_with = "pwl", value_parser = parse_segments)]
     pub segments: Option<usize>,
+}
+
+/// The most `--segments` per movement: 1000 solve `tests/fixtures/datasets/order.xml` in
+/// 0.2 s; 2³¹ made the model allocate 343 GB and abort.
+pub const MAX_SEGMENTS: usize = 1000;
+
+/// `--segments`: a whole number 1..[`MAX_SEGMENTS`].
+fn parse_segments(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_SEGMENTS).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "`{text}` is not a number of segments 1..{MAX_SEGMENTS}"
+        )),
+    }
 }
 
 /// Parses a cycle bound: `95s`, `95 s`, `1500ms`, `2min`, `110%min`, `110% min`, `110%`.
@@ -372,20 +393,39 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
     let mc = schedule::min_cycle(&cell, &inp, &budget.left(&opts))
         .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
     let seconds = schedule::compile::bound_seconds(bound, mc.seconds);
-    let sched = schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts))
-        .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
-    let baseline = if scaling != Scaling::None && super::signal::received().is_none() {
-        let inp0 = inputs(&cell, &curves, Scaling::None)?;
-        schedule::solve_at(&cell, &inp0, seconds, &mc, &budget.left(&opts)).ok()
+    let energy = || schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts));
+    let (sched, baseline) = if scaling == Scaling::None {
+        (energy(), None)
     } else {
-        None
+        let inp0 = inputs(&cell, &curves, Scaling::None)?;
+        let base = || schedule::solve_at(&cell, &inp0, seconds, &mc, &budget.left(&opts)).ok();
+        if opts.solver.threads == Some(1) {
+            let sched = energy();
+            let skip = sched.is_err() || super::signal::received().is_some();
+            (sched, if skip { None } else { base() })
+        } else {
+            pool(&opts)?.join(energy, base)
+        }
     };
+    let sched = sched.map_err(|e| solve_err(&cell, &budget.whole(e)))?;
+    // Interrupted, the baseline is left out (it stopped too, at whatever it had).
+    let baseline = baseline.filter(|_| super::signal::received().is_none());
     Ok(Solved {
         cell,
         scaling,
         schedule: sched,
         baseline,
     })
+}
+
+/// A pool of the worker threads of `opts` ([`SolveOptions::threads`]; `None`: one per core)
+/// for solves side by side; each HiGHS solve in it runs on one thread, so the results do not
+/// depend on the count.
+pub fn pool(opts: &ScheduleOptions) -> Result<rayon::ThreadPool, CliError> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.solver.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::message(format!("cannot start worker threads: {e}")))
 }
 
 /// A scheduling error, or [`CliError::Interrupted`] when a signal stopped the solve before it
@@ -452,7 +492,10 @@ pub fn run(args: &Args) -> CmdResult {
             s.baseline.as_ref(),
         ))?;
         if let Some(path) = &args.out {
-            out::println(&format!("wrote {}", path.display()))?;
+            out::println(&format!(
+                "wrote {}",
+                out::terminal_safe(&path.display().to_string())
+            ))?;
         }
     }
     if let Some(sig) = signal {
