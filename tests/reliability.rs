@@ -474,6 +474,19 @@ fn endless_files_are_read_up_to_a_bound() {
     no_panic(&o);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("larger than 64 MiB"), "{}", stderr(&o));
+    // As a dataset (`solve FILE.xml` read it whole, without end).
+    let xml = dir.join("zero.xml");
+    std::os::unix::fs::symlink("/dev/zero", &xml).unwrap();
+    for cmd in ["solve", "import"] {
+        let o = cellc().arg(cmd).arg(&xml).output().unwrap();
+        no_panic(&o);
+        assert_eq!(o.status.code(), Some(1), "{cmd}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("larger than 64 MiB"),
+            "{cmd}: {}",
+            stderr(&o)
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -58,7 +58,7 @@ pub fn load_dataset(path: &Path) -> Result<Dataset, CliError> {
             ))),
         };
     }
-    let text = std::fs::read_to_string(path)
+    let text = crate::input::read_to_string(path)
         .map_err(|e| CliError::message(format!("cannot read {}: {e}", path.display())))?;
     parse_dataset(&path.display().to_string(), text)
         .map_err(|e| CliError::diagnostics(&e.sources, &e.diagnostics))
