@@ -565,6 +565,20 @@ pub enum OperationKind {
     Given(EnergyFunction),
 }
 
+impl OperationKind {
+    /// The power of a flexible `hold` (its longest duration above its shortest), if it is one.
+    pub fn flexible_hold_power(&self) -> Option<f64> {
+        match *self {
+            OperationKind::Hold {
+                duration,
+                longest,
+                power,
+            } if longest > duration => Some(power),
+            _ => None,
+        }
+    }
+}
+
 /// A motion's path.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Path {

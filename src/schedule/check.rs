@@ -8,7 +8,7 @@
 //! first start) at home; a power-saving mode is applied where the interval is long enough and it
 //! is cheaper.
 
-use crate::model::{Cell, OpId, OperationKind, RobotId};
+use crate::model::{Cell, OpId, RobotId};
 
 use super::graph::{node_end, node_start, zone_blocks};
 use super::input::Inputs;
@@ -240,15 +240,8 @@ impl Timing<'_> {
 fn op_energy(cell: &Cell, inputs: &Inputs, i: usize, d: f64) -> f64 {
     let op = &cell.operations[i];
     let e = inputs.ops[i].energy.eval(d);
-    let OperationKind::Hold {
-        duration,
-        longest,
-        power,
-    } = op.kind
+    let (Some(power), Some(robot)) = (op.kind.flexible_hold_power(), cell.robots.get(op.robot.0))
     else {
-        return e;
-    };
-    let Some(robot) = cell.robots.get(op.robot.0).filter(|_| longest > duration) else {
         return e;
     };
     let best = (robot.modes.iter().zip(&inputs.ops[i].mode_power))

@@ -20,9 +20,7 @@
 use std::collections::HashSet;
 
 use crate::milp::{ColId, Constraint, Expr, Origin, Problem, VarKind};
-use crate::model::{
-    Cell, CycleBound, OpId, OperationKind, PowerMode, Robot, RobotId, Task, TaskId, ZoneId,
-};
+use crate::model::{Cell, CycleBound, OpId, PowerMode, Robot, RobotId, Task, TaskId, ZoneId};
 use crate::span::Span;
 
 use super::ScheduleError;
@@ -793,17 +791,9 @@ impl<'a> Builder<'a> {
     /// own power, at the pose's mode powers.
     fn flexible_hold_modes(&mut self, o: usize) {
         let op = &self.f.cell.operations[o];
-        let OperationKind::Hold {
-            duration,
-            longest,
-            power,
-        } = op.kind
-        else {
+        let Some(power) = op.kind.flexible_hold_power() else {
             return;
         };
-        if longest <= duration {
-            return;
-        }
         let robot = &self.f.cell.robots[op.robot.0];
         let interval = Interval {
             label: op.qualified_name(),
@@ -815,19 +805,21 @@ impl<'a> Builder<'a> {
         mode_interval(&mut self.out, robot, interval);
     }
 
+    /// Robot `r`'s power at home, and its modes' powers there.
+    fn home_power(&self, r: usize) -> (f64, Vec<f64>) {
+        let inputs = &self.f.inputs;
+        (
+            inputs.home_power.get(r).copied().unwrap_or(0.0),
+            inputs.home_mode_power.get(r).cloned().unwrap_or_default(),
+        )
+    }
+
     /// Modes at home, robot `r`: with no task the whole cycle, with one task the gap from its
     /// end to its start in the next cycle, with several the gap after each task to the next
     /// one in a cyclic order the solver chooses ([`Builder::successors`]).
     fn home_modes(&mut self, r: usize) {
         let robot = &self.f.cell.robots[r];
-        let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
-        let home_modes = self
-            .f
-            .inputs
-            .home_mode_power
-            .get(r)
-            .cloned()
-            .unwrap_or_default();
+        let (home, home_modes) = self.home_power(r);
         let tasks = self.f.tasks_of(r);
         let first = |t: &Task| t.ops.first().map_or(0, |o| o.0);
         let last = |t: &Task| t.ops.last().map_or(0, |o| o.0);
@@ -859,14 +851,7 @@ impl<'a> Builder<'a> {
     /// `gap <= cycle - end[last a] + start[first b] + M (1 - next[a,b])`.
     fn successors(&mut self, r: usize, tasks: &[&Task]) {
         let robot = &self.f.cell.robots[r];
-        let home = self.f.inputs.home_power.get(r).copied().unwrap_or(0.0);
-        let home_modes = self
-            .f
-            .inputs
-            .home_mode_power
-            .get(r)
-            .cloned()
-            .unwrap_or_default();
+        let (home, home_modes) = self.home_power(r);
         let (k, big) = (tasks.len(), self.f.w.horizon + EPS);
         let origin = Origin::new("robot", robot.name.clone(), robot.span);
         let names: Vec<String> = tasks.iter().map(|t| t.qualified_name()).collect();
