@@ -714,6 +714,7 @@ fn replay_of_mutated_cells_ends_in_a_result_or_a_positioned_diagnostic() {
 fn the_files_grid_ranges_are_the_dps() {
     use cellc::scaling::dp::DpModel;
     assert_eq!(cellc::lower::MAX_DP_WORK, cellc::scaling::dp::MAX_WORK);
+    assert_eq!(cellc::lower::MAX_DP_MEMORY, cellc::scaling::dp::MAX_MEMORY);
     let base = cellc::model::DpGrid::default();
     let cases: Vec<(&str, String, cellc::model::DpGrid)> = {
         let mut v = Vec::new();
@@ -1219,4 +1220,43 @@ fn a_signal_during_energy_or_a_parallel_sweep_loses_nothing_half_written() {
         assert!(points.len() < 6, "the sweep was not interrupted");
     }
     let _ = std::fs::remove_file(&cell);
+}
+
+/// A grid within the work bound can still need more memory than the machine has: N_τ = 1,
+/// N_ν = 1000, N_t = 10⁶ asked the allocator for 16 GB at once and aborted (exit 134 under a
+/// 6 GB limit). Its value layers are now bounded too, from the flags (exit 2) and the file
+/// (exit 1, at the `dp` block), and the documented reference grids stay within the bound.
+#[test]
+fn a_grid_that_would_not_fit_in_memory_is_refused_before_it_runs() {
+    let o = cellc()
+        .args(["energy", "examples/one-robot.cell", "--op", "puma.carry"])
+        .args([
+            "--n-tau", "1", "--n-nu", "1000", "--n-t", "1000000", "--refine", "0",
+        ])
+        .output()
+        .unwrap();
+    no_panic(&o);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("at most 4 GiB"), "{}", stderr(&o));
+    let r = rejected(
+        "memory.cell",
+        "cell \"m\" {\n    dp { n_tau 1; n_nu 1000; n_t 1000000 }\n}\nrobot a: puma560\n",
+    );
+    assert!(
+        r.contains("memory.cell:2:5") && r.contains("at most 4 GiB"),
+        "{r}"
+    );
+    use cellc::model::DpGrid;
+    for (n_tau, n_nu, n_t) in [(160, 120, 25585), (240, 180, 12801), (40, 60, 1600)] {
+        let g = DpGrid {
+            n_tau,
+            n_nu,
+            n_t,
+            ..DpGrid::default()
+        };
+        assert!(
+            cellc::scaling::dp::DpModel::check_grid(&g).is_ok(),
+            "{n_tau}/{n_nu}/{n_t}"
+        );
+    }
 }

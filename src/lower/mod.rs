@@ -795,7 +795,24 @@ fn lower_dp(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
             span: p.span,
         });
     }
+    // As `scaling::dp::grid_memory`: source and target rows of a step and the traceback's
+    // layers, N_t values of 4 bytes each.
+    let (nt, nn, ntau) = (g.n_t as f64, g.n_nu as f64, g.n_tau as f64);
+    let bytes = 4.0 * nt * ((nn - 1.0) * 4.0 + 1.0 + nn * (ntau + 1.0));
+    if bytes > MAX_DP_MEMORY {
+        lw.sink.error(Error::Bound {
+            what: "the DP grid's memory (4 bytes × n_t × (5 n_nu − 3 + n_nu n_tau))",
+            bound: "at most 4 GiB",
+            why: "a run keeps every layer for its traceback: make n_nu, n_tau or n_t smaller",
+            value: bytes,
+            span: p.span,
+        });
+    }
 }
+
+/// The most memory of one DP run's value layers, bytes (as `scaling::dp::MAX_MEMORY`; a test
+/// keeps them equal).
+pub const MAX_DP_MEMORY: f64 = 4.0 * 1024.0 * 1024.0 * 1024.0;
 
 /// The largest `stretch` (as `scaling::dp` allows).
 const MAX_STRETCH: f64 = 1000.0;

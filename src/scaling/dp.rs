@@ -188,6 +188,18 @@ pub enum DpError {
         /// [`MAX_WORK`].
         max: f64,
     },
+    /// The grid needs more memory than [`MAX_MEMORY`] ([`grid_memory`]).
+    #[error(
+        "invalid DP grid: one run would need {:.1} GiB for its value layers, at most {:.0} GiB",
+        bytes / GIB,
+        max / GIB
+    )]
+    TooMuchMemory {
+        /// [`grid_memory`], bytes.
+        bytes: f64,
+        /// [`MAX_MEMORY`], bytes.
+        max: f64,
+    },
     /// The path samples fail [`PathSamples::is_consistent`].
     #[error("invalid DP grid: path samples are inconsistent")]
     InconsistentSamples,
@@ -222,6 +234,20 @@ pub enum DpError {
 
 /// The largest `N_τ · N_ν² · N_t` a grid may have.
 pub const MAX_WORK: f64 = 1e12;
+
+const GIB: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// The most memory one DP run's value layers may take ([`grid_memory`]): 4 GiB, so that a run
+/// on each of two cores, the traceback's layers included, fits a machine of 16 GiB.
+pub const MAX_MEMORY: f64 = 4.0 * GIB;
+
+/// Bytes of one run's value layers: the source rows (grid and virtual) and the target rows of
+/// one step, and the N_τ + 1 layers a traceback keeps, each `N_t` values of 4 bytes.
+pub fn grid_memory(grid: &DpGrid) -> f64 {
+    let (nt, nn, ntau) = (grid.n_t as f64, grid.n_nu as f64, grid.n_tau as f64);
+    let rows = (nn - 1.0) * DEFAULT_FRAC_ROWS as f64 + 1.0 + nn * (ntau + 1.0);
+    4.0 * nt * rows
+}
 
 /// The ranges of the grid parameters, in the order [`DpModel::check_grid`] checks them.
 const GRID_RANGES: [(GridParameter, Allowed); 6] = [
@@ -891,6 +917,13 @@ impl DpModel {
             return Err(DpError::TooLarge {
                 work,
                 max: MAX_WORK,
+            });
+        }
+        let bytes = grid_memory(grid);
+        if bytes > MAX_MEMORY {
+            return Err(DpError::TooMuchMemory {
+                bytes,
+                max: MAX_MEMORY,
             });
         }
         Ok(())
