@@ -195,7 +195,15 @@ impl Issue {
 
     /// The issue as a diagnostic.
     pub fn to_diagnostic(&self) -> Diagnostic {
-        match self {
+        self.cell_diagnostic()
+            .or_else(|| self.robot_diagnostic())
+            .or_else(|| self.value_diagnostic())
+            .unwrap_or_else(|| Diagnostic::error(self.kind(), Span::default()))
+    }
+
+    /// Names and the cell's structure: unknown, twice, mixed, misplaced, period, settings.
+    fn cell_diagnostic(&self) -> Option<Diagnostic> {
+        Some(match self {
             Issue::Unknown {
                 what,
                 name,
@@ -218,16 +226,15 @@ impl Issue {
                     .with_label("second here")
                     .with_secondary(*first, "first here")
             }
-            Issue::Mixed { what, span, cyclic } => Diagnostic::error(
-                format!("{what} cannot be part of a cyclic cell"),
-                *span,
-            )
-            .with_label("not in a cyclic cell")
-            .with_secondary(*cyclic, "this makes the cell cyclic")
-            .with_note(
-                "a cyclic cell holds `robot NAME: cyclic { … }`, `lag`, `compatible` and \
+            Issue::Mixed { what, span, cyclic } => {
+                Diagnostic::error(format!("{what} cannot be part of a cyclic cell"), *span)
+                    .with_label("not in a cyclic cell")
+                    .with_secondary(*cyclic, "this makes the cell cyclic")
+                    .with_note(
+                        "a cyclic cell holds `robot NAME: cyclic { … }`, `lag`, `compatible` and \
                  `collision` items and a `cell` block with its `cycle`",
-            ),
+                    )
+            }
             Issue::NotHere { span } => Diagnostic::error(
                 "this is a cyclic cell: only `cellc check`, `cellc solve` and `cellc fmt` read it",
                 *span,
@@ -254,6 +261,13 @@ impl Issue {
                 "the solver's options of a cyclic cell are flags of `cellc solve` (--time-limit, \
                  --gap, --pwl, --segments)",
             ),
+            _ => return None,
+        })
+    }
+
+    /// A cyclic robot's activities: incomplete, no last stay, no power, locations, movements.
+    fn robot_diagnostic(&self) -> Option<Diagnostic> {
+        Some(match self {
             Issue::Incomplete {
                 robot,
                 missing,
@@ -307,11 +321,17 @@ impl Issue {
             )
             .with_label("the robot can never get here or away")
             .with_hint("the only location of a stay needs a movement in and one out"),
-            Issue::NotFinite { span } => Diagnostic::error(
-                "this energy function is not finite on its durations",
-                *span,
-            )
-            .with_label("infinite or NaN at an end"),
+            _ => return None,
+        })
+    }
+
+    /// Energy functions, numbers and alternatives.
+    fn value_diagnostic(&self) -> Option<Diagnostic> {
+        Some(match self {
+            Issue::NotFinite { span } => {
+                Diagnostic::error("this energy function is not finite on its durations", *span)
+                    .with_label("infinite or NaN at an end")
+            }
             Issue::NotConvex { at, span } => Diagnostic::error(
                 format!("this energy function is not convex on its durations (at {at:.4} s)"),
                 *span,
@@ -347,7 +367,8 @@ impl Issue {
                         "one robot's activities never overlap: they follow each other in its cycle",
                     )
             }
-        }
+            _ => return None,
+        })
     }
 }
 

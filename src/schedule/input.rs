@@ -14,7 +14,7 @@
 //! gives the power at its end pose, and its modes' powers there, as data instead; the same
 //! clause in a robot's body gives them at home.
 
-use crate::model::{Cell, EnergyFunction, OpId, OperationKind, Scaling};
+use crate::model::{Cell, EnergyFunction, IdlePower, OpId, OperationKind, Scaling};
 
 use super::ScheduleError;
 
@@ -88,166 +88,17 @@ impl Inputs {
         curves: &[Option<MotionCurves>],
         scaling: Scaling,
     ) -> Result<Inputs, ScheduleError> {
-        let mut ops = Vec::with_capacity(cell.operations.len());
-        for (i, op) in cell.operations.iter().enumerate() {
-            let id = OpId(i);
-            let (lo_b, hi_b) = (
-                op.duration.min.unwrap_or(0.0),
-                op.duration.max.unwrap_or(f64::INFINITY),
-            );
-            let (energy, min, max, hold_end) = match &op.kind {
-                OperationKind::Hold {
-                    duration,
-                    longest,
-                    power,
-                } if longest > duration => (
-                    OpEnergy::Given(EnergyFunction::Polynomial {
-                        terms: vec![(1, *power)],
-                        min: *duration,
-                        max: *longest,
-                    }),
-                    duration.max(lo_b),
-                    longest.min(hi_b),
-                    f64::NAN, // filled below: the pose it was entered with
-                ),
-                OperationKind::Hold {
-                    duration, power, ..
-                } => (
-                    OpEnergy::Fixed {
-                        duration: *duration,
-                        energy: duration * power,
-                    },
-                    *duration,
-                    *duration,
-                    f64::NAN, // filled below: the pose it was entered with
-                ),
-                OperationKind::Given(f) => {
-                    let (lo, hi) = f.domain();
-                    let (min, max) = (lo.max(lo_b), hi.min(hi_b));
-                    if min.is_nan()
-                        || max.is_nan()
-                        || min > max
-                        || !min.is_finite()
-                        || !max.is_finite()
-                    {
-                        return Err(ScheduleError::EmptyDuration { op: id, min, max });
-                    }
-                    (OpEnergy::Given(f.clone()), min, max, 0.0)
-                }
-                OperationKind::Move(_) => {
-                    let Some(Some(c)) = curves.get(i) else {
-                        return Err(ScheduleError::MissingCurves { op: id });
-                    };
-                    let values = match scaling {
-                        Scaling::Dynamic => &c.dynamic,
-                        Scaling::Linear => &c.linear,
-                        Scaling::None => &c.none,
-                    };
-                    let pts: Vec<(f64, f64)> = c
-                        .durations
-                        .iter()
-                        .zip(values)
-                        .filter(|(d, e)| d.is_finite() && e.is_finite())
-                        .map(|(&d, &e)| (d, e))
-                        .filter(|&(d, _)| d >= lo_b - 1e-12 && d <= hi_b + 1e-12)
-                        .collect();
-                    let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
-                        return Err(ScheduleError::EmptyDuration {
-                            op: id,
-                            min: lo_b.max(c.t0),
-                            max: hi_b,
-                        });
-                    };
-                    (
-                        OpEnergy::Grid(pts.clone()),
-                        first.0,
-                        last.0,
-                        c.hold_power_end,
-                    )
-                }
-            };
-            let mut mode_power: Vec<f64> = (cell.robots.get(op.robot.0))
-                .map(|r| r.modes.iter().map(|m| m.power).collect())
-                .unwrap_or_default();
-            let mut hold_end = hold_end;
-            if let Some(idle) = &op.idle {
-                hold_end = idle.power;
-                for &(m, w) in &idle.modes {
-                    if let Some(p) = mode_power.get_mut(m) {
-                        *p = w;
-                    }
-                }
-            }
-            ops.push(OpInput {
-                energy,
-                min,
-                max,
-                hold_power_end: hold_end,
-                mode_power,
-            });
-        }
-        // Home power per robot.
-        let mut home_power = vec![0.0; cell.robots.len()];
-        for (r, hp) in home_power.iter_mut().enumerate() {
-            let mut found = None;
-            for task in cell.tasks.iter().filter(|t| t.robot.0 == r) {
-                if let Some(c) = task
-                    .ops
-                    .first()
-                    .and_then(|o| curves.get(o.0))
-                    .and_then(|c| c.as_ref())
-                    .filter(|_| is_move(cell, task.ops.first()))
-                {
-                    found = Some(c.hold_power_start);
-                    break;
-                }
-                if let Some(c) = task
-                    .ops
-                    .last()
-                    .and_then(|o| curves.get(o.0))
-                    .and_then(|c| c.as_ref())
-                    .filter(|_| is_move(cell, task.ops.last()))
-                {
-                    found.get_or_insert(c.hold_power_end);
-                }
-            }
-            *hp = found.unwrap_or_else(|| home_holding_power(&cell.robots[r]));
-        }
+        let mut ops = (cell.operations.iter().enumerate())
+            .map(|(i, op)| op_input(cell, curves, scaling, OpId(i), op))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut home_power = home_powers(cell, curves);
         let mut home_mode_power = Vec::with_capacity(cell.robots.len());
         for (robot, hp) in cell.robots.iter().zip(&mut home_power) {
-            let mut modes: Vec<f64> = robot.modes.iter().map(|m| m.power).collect();
-            if let Some(idle) = &robot.idle {
-                *hp = idle.power;
-                for &(m, w) in &idle.modes {
-                    if let Some(p) = modes.get_mut(m) {
-                        *p = w;
-                    }
-                }
-            }
+            let (given, modes) = pose_powers(robot, robot.idle.as_ref());
+            *hp = given.unwrap_or(*hp);
             home_mode_power.push(modes);
         }
-        // A hold step keeps the pose it was entered with (and its modes' powers there).
-        for task in &cell.tasks {
-            let mut pose_power = home_power.get(task.robot.0).copied().unwrap_or(0.0);
-            let mut pose_modes: Option<Vec<f64>> = None;
-            for o in &task.ops {
-                if let Some(inp) = ops.get_mut(o.0) {
-                    if inp.hold_power_end.is_nan() {
-                        inp.hold_power_end = pose_power;
-                        if let Some(m) = &pose_modes {
-                            inp.mode_power.clone_from(m);
-                        }
-                    }
-                    pose_power = inp.hold_power_end;
-                    pose_modes = Some(inp.mode_power.clone());
-                }
-            }
-        }
-        for inp in &mut ops {
-            if inp.hold_power_end.is_nan() {
-                inp.hold_power_end = 0.0;
-            }
-        }
+        keep_hold_poses(cell, &mut ops, &home_power);
         // Scaling `none`: every variable duration is fixed at its shortest (T0).
         if scaling == Scaling::None {
             for inp in &mut ops {
@@ -267,6 +118,163 @@ impl Inputs {
             home_mode_power,
             scaling,
         })
+    }
+}
+
+/// One operation's energy, duration range and power at its end pose (NaN for a `hold`: the
+/// pose it is entered with, filled by [`keep_hold_poses`]).
+fn op_input(
+    cell: &Cell,
+    curves: &[Option<MotionCurves>],
+    scaling: Scaling,
+    id: OpId,
+    op: &crate::model::Operation,
+) -> Result<OpInput, ScheduleError> {
+    let (lo_b, hi_b) = (
+        op.duration.min.unwrap_or(0.0),
+        op.duration.max.unwrap_or(f64::INFINITY),
+    );
+    let checked = |min: f64, max: f64| {
+        let ok = min.is_finite() && max.is_finite() && min <= max;
+        if ok {
+            Ok((min, max))
+        } else {
+            Err(ScheduleError::EmptyDuration { op: id, min, max })
+        }
+    };
+    let (energy, (min, max), hold_end) = match &op.kind {
+        OperationKind::Hold {
+            duration,
+            longest,
+            power,
+        } if longest > duration => (
+            OpEnergy::Given(EnergyFunction::Polynomial {
+                terms: vec![(1, *power)],
+                min: *duration,
+                max: *longest,
+            }),
+            checked(duration.max(lo_b), longest.min(hi_b))?,
+            f64::NAN,
+        ),
+        OperationKind::Hold {
+            duration, power, ..
+        } => (
+            OpEnergy::Fixed {
+                duration: *duration,
+                energy: duration * power,
+            },
+            (*duration, *duration),
+            f64::NAN,
+        ),
+        OperationKind::Given(f) => {
+            let (lo, hi) = f.domain();
+            let range = checked(lo.max(lo_b), hi.min(hi_b))?;
+            (OpEnergy::Given(f.clone()), range, 0.0)
+        }
+        OperationKind::Move(_) => {
+            let Some(Some(c)) = curves.get(id.0) else {
+                return Err(ScheduleError::MissingCurves { op: id });
+            };
+            let pts = motion_points(c, scaling, lo_b, hi_b);
+            let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
+                return Err(ScheduleError::EmptyDuration {
+                    op: id,
+                    min: lo_b.max(c.t0),
+                    max: hi_b,
+                });
+            };
+            let range = (first.0, last.0);
+            (OpEnergy::Grid(pts), range, c.hold_power_end)
+        }
+    };
+    let robot = cell.robots.get(op.robot.0);
+    let (given, mode_power) = match robot {
+        Some(r) => pose_powers(r, op.idle.as_ref()),
+        None => (None, Vec::new()),
+    };
+    Ok(OpInput {
+        energy,
+        min,
+        max,
+        hold_power_end: given.unwrap_or(hold_end),
+        mode_power,
+    })
+}
+
+/// The finite points of a motion's curve under `scaling` within the duration bounds.
+fn motion_points(c: &MotionCurves, scaling: Scaling, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    let values = match scaling {
+        Scaling::Dynamic => &c.dynamic,
+        Scaling::Linear => &c.linear,
+        Scaling::None => &c.none,
+    };
+    (c.durations.iter().zip(values))
+        .filter(|(d, e)| d.is_finite() && e.is_finite())
+        .map(|(&d, &e)| (d, e))
+        .filter(|&(d, _)| d >= lo - 1e-12 && d <= hi + 1e-12)
+        .collect()
+}
+
+/// The power at a pose given by an `idle` clause, if any, and the robot's modes' powers there
+/// (each mode's own unless the clause gives one).
+fn pose_powers(robot: &crate::model::Robot, idle: Option<&IdlePower>) -> (Option<f64>, Vec<f64>) {
+    let mut modes: Vec<f64> = robot.modes.iter().map(|m| m.power).collect();
+    for &(m, w) in idle.map_or(&[][..], |i| &i.modes[..]) {
+        if let Some(p) = modes.get_mut(m) {
+            *p = w;
+        }
+    }
+    (idle.map(|i| i.power), modes)
+}
+
+/// Each robot's holding power at home from its motions: the start of a task's first motion,
+/// else the end of a task's last one, else its model at its home pose, else 0 W.
+fn home_powers(cell: &Cell, curves: &[Option<MotionCurves>]) -> Vec<f64> {
+    let curve = |o: Option<&OpId>| {
+        o.and_then(|o| curves.get(o.0))
+            .and_then(|c| c.as_ref())
+            .filter(|_| is_move(cell, o))
+    };
+    (0..cell.robots.len())
+        .map(|r| {
+            let mut found = None;
+            for task in cell.tasks.iter().filter(|t| t.robot.0 == r) {
+                if let Some(c) = curve(task.ops.first()) {
+                    found = Some(c.hold_power_start);
+                    break;
+                }
+                if let Some(c) = curve(task.ops.last()) {
+                    found.get_or_insert(c.hold_power_end);
+                }
+            }
+            found.unwrap_or_else(|| home_holding_power(&cell.robots[r]))
+        })
+        .collect()
+}
+
+/// A `hold` step without an `idle` clause keeps the pose it was entered with, and its modes'
+/// powers there; what is still unknown (nothing before it) is 0 W.
+fn keep_hold_poses(cell: &Cell, ops: &mut [OpInput], home_power: &[f64]) {
+    for task in &cell.tasks {
+        let mut pose_power = home_power.get(task.robot.0).copied().unwrap_or(0.0);
+        let mut pose_modes: Option<Vec<f64>> = None;
+        for o in &task.ops {
+            if let Some(inp) = ops.get_mut(o.0) {
+                if inp.hold_power_end.is_nan() {
+                    inp.hold_power_end = pose_power;
+                    if let Some(m) = &pose_modes {
+                        inp.mode_power.clone_from(m);
+                    }
+                }
+                pose_power = inp.hold_power_end;
+                pose_modes = Some(inp.mode_power.clone());
+            }
+        }
+    }
+    for inp in ops {
+        if inp.hold_power_end.is_nan() {
+            inp.hold_power_end = 0.0;
+        }
     }
 }
 
