@@ -85,6 +85,8 @@ pub struct Settings {
     pub regeneration: Regeneration,
     /// Grid of the dynamic-time-scaling DP.
     pub dp: DpGrid,
+    /// How the dynamic energy functions are computed.
+    pub energy_method: EnergyMethod,
     /// Grid points of the time-optimal parametrization (TOPP-RA).
     pub topp_points: usize,
     /// Tolerance of the piecewise-linear energy approximation in the MILP.
@@ -104,6 +106,7 @@ impl Default for Settings {
             scaling: Scaling::Dynamic,
             regeneration: Regeneration::Bus,
             dp: DpGrid::default(),
+            energy_method: EnergyMethod::Dp,
             topp_points: 200,
             pwl_tolerance: PwlTolerance::Relative(0.005),
             solver: SolverLimits::default(),
@@ -164,6 +167,27 @@ pub enum Regeneration {
     Bus,
     /// `sum_i max(P_i, 0)`: nothing is recovered.
     None,
+}
+
+/// How the dynamic energy functions E*(t_f) are computed (`docs/scaling.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EnergyMethod {
+    /// The paper's dynamic programme over time scalings (`scaling::dp`).
+    Dp,
+    /// Exact points of the convex formulation by the banded barrier method
+    /// (`scaling::exact::barrier`).
+    Exact,
+}
+
+impl EnergyMethod {
+    /// Lower-case name, as the language and the command line write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            EnergyMethod::Dp => "dp",
+            EnergyMethod::Exact => "exact",
+        }
+    }
 }
 
 /// Grid sizes of the dynamic-time-scaling DP (paper: N_tau, N_nu, N_t).

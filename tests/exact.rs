@@ -85,6 +85,49 @@ fn pure_inertia_matches_the_closed_form() {
     );
 }
 
+/// The exact method's points (the banded barrier method) on the pure inertia: every point on
+/// the closed form, with its slope, and the curve's chords within the sweep's tolerance.
+#[test]
+fn exact_method_points_lie_on_the_closed_form() {
+    use cellc::scaling::exact::barrier::{Barrier, CurveOptions};
+    let opts = ExactOptions::default();
+    let m = inertia(Regeneration::Full, 0.0, &opts);
+    let pts = Barrier::new(&m)
+        .curve(&CurveOptions::default())
+        .expect("curve");
+    // Copper losses only: slowing down always saves, so the sweep runs past 5·T0.
+    assert!(pts.last().expect("points").duration >= 5.0 * t0());
+    let mut checked = 0;
+    for p in pts.iter().filter(|p| p.duration >= 1.25 * t0()) {
+        let x = 12.0 * J * J * D * D / p.duration.powi(3);
+        assert!(
+            (p.energy / x - 1.0).abs() < 2e-4,
+            "T = {}: {} vs closed form {x}",
+            p.duration,
+            p.energy
+        );
+        let slope = -3.0 * x / p.duration;
+        assert!(
+            (p.slope / slope - 1.0).abs() < 5e-3,
+            "T = {}: slope {} vs {slope}",
+            p.duration,
+            p.slope
+        );
+        checked += 1;
+    }
+    assert!(checked >= 5, "{checked} points from 1.25·T0");
+    // Between points the chord stays within 0.05 % of the curve (checked at midpoints).
+    for w in pts.windows(2).filter(|w| w[0].duration >= 1.25 * t0()) {
+        let t = 0.5 * (w[0].duration + w[1].duration);
+        let chord = 0.5 * (w[0].energy + w[1].energy);
+        let x = 12.0 * J * J * D * D / t.powi(3);
+        assert!(
+            chord >= x * (1.0 - 2e-4) && chord <= x * (1.0 + 5e-4),
+            "{t}: {chord} vs {x}"
+        );
+    }
+}
+
 #[test]
 fn regeneration_modes_are_ordered_and_equal_without_regeneration() {
     let opts = ExactOptions::default();
@@ -180,13 +223,15 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
 }
 
 /// One duration of [`dp_against_exact`]: t_f/T0, the DP's value, the exact energy, its lower
-/// bound, and whether the duration row binds there.
-type Point = (f64, f64, f64, f64, bool);
+/// bound, whether the duration row binds there, and the exact method's value.
+type Point = (f64, f64, f64, f64, bool, f64);
 
 /// The default DP energy function against the exact optimum on one operation.
 fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
-    let s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
+    let mut s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
     let c = s.curves();
+    s.method = cellc::model::EnergyMethod::Exact;
+    let e = s.try_curves().expect("exact method");
     let opts = ExactOptions::default();
     let m = ExactModel::new(&s, &opts).expect("model");
     [1.02, 1.1, 1.3, 1.6, 2.2, 3.5]
@@ -194,9 +239,10 @@ fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
         .map(|&f| {
             let tf = f * s.dp.t0;
             let dp = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+            let ex = cellc::scaling::interp_at(&e.durations, &e.dynamic, tf);
             let x = m.solve(tf, &opts).expect("exact");
             let binds = x.motion_duration >= tf * (1.0 - 1e-4);
-            (f, dp, x.energy, x.lower_bound, binds)
+            (f, dp, x.energy, x.lower_bound, binds, ex)
         })
         .collect()
 }
@@ -224,7 +270,20 @@ fn check_paths(regen: Regeneration, above: f64, below: f64) {
         .map(|&n| (n, dp_against_exact(&cell, n)))
         .collect();
     for (name, rows) in rows {
-        for (f, dp, x, lb, binds) in rows {
+        for (f, dp, x, lb, binds, ex) in rows {
+            // The exact method (`energy_method exact`): the issue's +0.5 % / −0.2 %, measured
+            // within +0.01 % / −0.001 % where the duration binds; never below the bound.
+            if binds {
+                assert!(
+                    ex >= x * (1.0 - 2e-4) - 1e-4 && ex <= x * (1.0 + 1e-3) + 1e-4,
+                    "{regen:?} {name} at {f} T0: exact method {ex:.5} J against Clarabel's {x:.5} J"
+                );
+            } else {
+                assert!(
+                    ex >= lb * (1.0 - 2e-4) - 1e-4 && ex <= x * (1.0 + 1e-3) + 1e-4,
+                    "{regen:?} {name} at {f} T0: exact method {ex:.5} J outside [{lb:.5}, {x:.5}] J"
+                );
+            }
             let floor = 0.01;
             let lo = if binds {
                 x * (1.0 - below)
@@ -261,6 +320,43 @@ fn default_dp_against_the_exact_optimum_bus() {
 #[test]
 fn default_dp_against_the_exact_optimum_none() {
     check_paths(Regeneration::None, 0.015, 0.002);
+}
+
+/// The exact method's exported trajectories (`cellc trajectory --method exact`): resampled at
+/// 0.25 ms and recomputed through RNEA and the motor model, within 0.2 % of the energy
+/// function's value at that duration (the criterion), and of exactly that duration.
+#[test]
+fn exact_method_trajectories_recompute_to_their_energy() {
+    use cellc::scaling::trace::{Strategy, trace};
+    let mut cell = load("tests/cells/exact-paths.cell");
+    for (regen, name) in [
+        (Regeneration::Bus, "ur.swing"),
+        (Regeneration::None, "puma.lift"),
+        (Regeneration::Full, "strong.heave"),
+    ] {
+        cell.settings.regeneration = regen;
+        cell.settings.energy_method = cellc::model::EnergyMethod::Exact;
+        let s = OperationScaling::new(&cell, op(&cell, name), cell.settings.dp).expect("op");
+        let c = s.try_curves().expect("curves");
+        for f in [1.05, 1.3, 2.5] {
+            let tf = f * s.dp.t0;
+            let tr = trace(&s, tf, Strategy::Dynamic, 0.25e-3).expect("trace");
+            let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+            assert!(
+                tr.rel_diff.abs() < 2e-3,
+                "{regen:?} {name} at {f} T0: predicted {} J, recomputed {} J",
+                tr.dp_energy,
+                tr.energy
+            );
+            // The function's value is its points' chord: at or above the trajectory's optimum.
+            assert!(
+                tr.dp_energy <= e * (1.0 + 1e-6) && tr.dp_energy >= e * (1.0 - 1e-3),
+                "{regen:?} {name} at {f} T0: trajectory {} J, energy function {e} J",
+                tr.dp_energy
+            );
+            assert!((tr.duration - tf).abs() < 1e-9 * tf);
+        }
+    }
 }
 
 #[test]

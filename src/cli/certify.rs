@@ -105,7 +105,7 @@ pub fn table(name: &str, t0: f64, segments: usize, rows: &[Row]) -> String {
     let _ = writeln!(
         s,
         "  {:>7} {:>8} {:>10} {:>10} {:>10} {:>8} {:>8} {:>10} {:>8}",
-        "t_f/T0", "t_f [s]", "DP [J]", "exact [J]", "bound [J]", "DP-ex", "gap", "dE/dt", "T* [s]"
+        "t_f/T0", "t_f [s]", "E [J]", "exact [J]", "bound [J]", "E-ex", "gap", "dE/dt", "T* [s]"
     );
     for r in rows {
         match &r.exact {
@@ -157,7 +157,9 @@ pub fn run(cell: &Cell, ops: &[OpId], grid: crate::model::DpGrid, at: &[String])
     for &op in ops {
         let s = OperationScaling::new(cell, op, grid)
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-        let curves = s.curves();
+        let curves = s
+            .try_curves()
+            .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
         let ts = durations(cell, &curves, at)?;
         let name = cell.op(op).qualified_name();
         let rows =

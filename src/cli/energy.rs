@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
-use crate::model::{Cell, DpGrid, OpId};
+use crate::model::{Cell, DpGrid, EnergyMethod, OpId};
 use crate::report::plot::{Dash, LineChart, Series};
 use crate::scaling::{self, EnergyCurves};
 
@@ -34,6 +34,31 @@ pub struct GridArgs {
     /// Finer DP runs near T0 (0: the single run of the paper)
     #[arg(long)]
     pub refine: Option<usize>,
+    /// How the dynamic energy functions are computed: `dp` (the paper's DP on the grid
+    /// above) or `exact` (exact points of the convex formulation; default: the cell's
+    /// `energy_method`)
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
+}
+
+/// `--method`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// The DP over time scalings.
+    Dp,
+    /// The exact optimum's points (banded barrier method).
+    Exact,
+}
+
+impl GridArgs {
+    /// The method: the flag's, or `base` (the cell's).
+    pub fn method(&self, base: EnergyMethod) -> EnergyMethod {
+        match self.method {
+            Some(MethodArg::Dp) => EnergyMethod::Dp,
+            Some(MethodArg::Exact) => EnergyMethod::Exact,
+            None => base,
+        }
+    }
 }
 
 impl GridArgs {
@@ -215,8 +240,9 @@ pub fn run(args: &Args) -> CmdResult {
     if let Some(p) = &args.plot {
         super::outdir::check_file(p)?;
     }
-    let cell = super::load_cell(&args.file)?;
+    let mut cell = super::load_cell(&args.file)?;
     let grid = args.grid.apply(cell.settings.dp)?;
+    cell.settings.energy_method = args.grid.method(cell.settings.energy_method);
     if args.exact {
         let ops: Vec<OpId> = match &args.op {
             Some(name) => vec![super::find_op(&cell, name)?],
@@ -232,7 +258,10 @@ pub fn run(args: &Args) -> CmdResult {
             let op = super::find_op(&cell, name)?;
             let s = scaling::OperationScaling::new(&cell, op, grid)
                 .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
-            vec![(cell.op(op).qualified_name(), s.curves())]
+            let c = s
+                .try_curves()
+                .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
+            vec![(cell.op(op).qualified_name(), c)]
         }
         None => {
             let all = super::progress::cell_energy(&cell, grid, true)?;
@@ -249,7 +278,8 @@ pub fn run(args: &Args) -> CmdResult {
         )));
     }
     if args.json {
-        let doc = crate::report::energy::EnergyDoc::new(&curves, &grid);
+        let doc =
+            crate::report::energy::EnergyDoc::new(&curves, &grid, cell.settings.energy_method);
         let text = doc
             .to_json()
             .map_err(|e| CliError::message(format!("energy JSON: {e}")))?;
@@ -304,14 +334,16 @@ pub fn scaled_motion(
 ) -> Result<(crate::trajectory::export::Sampled, f64, String), CliError> {
     let t = super::trajectory::parse_period(duration).map_err(CliError::Usage)?;
     super::trajectory::check_samples(&cell.op(op).qualified_name(), t, period)?;
+    let method = grid.method(cell.settings.energy_method);
     let grid = grid.apply(cell.settings.dp)?;
-    let s = scaling::OperationScaling::from_parts(
+    let mut s = scaling::OperationScaling::from_parts(
         robot.clone(),
         reference.clone(),
         grid,
         cell.settings.regeneration,
     )
     .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
+    s.method = method;
     let strategy = match strategy {
         ScalingArg::Dynamic => scaling::trace::Strategy::Dynamic,
         ScalingArg::Linear => scaling::trace::Strategy::Linear,

@@ -64,8 +64,9 @@ pub fn run(args: &Args) -> CmdResult {
             "--factors: {f} is not a multiple of T0 of at least 1"
         )));
     }
-    let cell = super::load_cell(&args.file)?;
+    let mut cell = super::load_cell(&args.file)?;
     let grid = args.grid.apply(cell.settings.dp)?;
+    cell.settings.energy_method = args.grid.method(cell.settings.energy_method);
     let op = super::find_op(&cell, &args.op)?;
     let name = cell.op(op).qualified_name();
     let diag =

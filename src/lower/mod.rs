@@ -23,7 +23,9 @@ use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
 use crate::diagnostic::Diagnostic;
-use crate::model::{self, Cell, CycleBound, PwlTolerance, Regeneration, Scaling, Settings};
+use crate::model::{
+    self, Cell, CycleBound, EnergyMethod, PwlTolerance, Regeneration, Scaling, Settings,
+};
 use crate::span::{FileId, SourceMap, Span};
 use crate::syntax::{self, ast};
 use crate::units::Quantity;
@@ -514,6 +516,7 @@ const SETTINGS: &[&str] = &[
     "scaling",
     "regeneration",
     "dp",
+    "energy_method",
     "topp_points",
     "pwl_tolerance",
     "solver",
@@ -685,6 +688,14 @@ fn lower_setting(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
             }
         }
         "dp" => lower_dp(lw, p, s),
+        "energy_method" => {
+            if let Some(w) = word(lw, p, &["dp", "exact"]) {
+                s.energy_method = match w {
+                    "exact" => EnergyMethod::Exact,
+                    _ => EnergyMethod::Dp,
+                };
+            }
+        }
         "topp_points" => {
             if let Some(l) = lit(lw, p)
                 && let Some(n) = lw.sink.count(l, 2, 1_000_000)

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::json::Num;
-use crate::model::DpGrid;
+use crate::model::{DpGrid, EnergyMethod};
 use crate::scaling::EnergyCurves;
 
 /// Schema identifier of the energy document, written as `"schema"`.
@@ -19,6 +19,8 @@ pub const ENERGY_SCHEMA: &str = "cellc-energy/1";
 pub struct EnergyDoc {
     /// The DP grid of the whole-range run.
     pub grid: Grid,
+    /// How the dynamic energy functions were computed (`dp`, `exact`).
+    pub method: EnergyMethod,
     /// One entry per operation, in declaration order.
     pub operations: Vec<OperationCurves>,
     /// [`ENERGY_SCHEMA`].
@@ -63,8 +65,13 @@ pub struct OperationCurves {
 
 impl EnergyDoc {
     /// The document of named operations' curves on `grid`.
-    pub fn new(curves: &[(String, EnergyCurves)], grid: &DpGrid) -> EnergyDoc {
+    pub fn new(
+        curves: &[(String, EnergyCurves)],
+        grid: &DpGrid,
+        method: EnergyMethod,
+    ) -> EnergyDoc {
         EnergyDoc {
+            method,
             grid: Grid {
                 n_nu: grid.n_nu,
                 n_t: grid.n_t,

@@ -40,6 +40,8 @@
 //! problem is assembled by hand into its `Ax + s = b, s ∈ K` form because no modelling crate
 //! for Rust writes rotated cones into Clarabel.
 
+pub mod barrier;
+
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,

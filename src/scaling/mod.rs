@@ -18,9 +18,11 @@ use rayon::prelude::*;
 
 use crate::dynamics::{self, DynamicsError, RobotModel};
 use crate::energy;
-use crate::model::{Cell, DpGrid, OpId, OperationKind, Regeneration};
+use crate::model::{Cell, DpGrid, EnergyMethod, OpId, OperationKind, Regeneration};
 use crate::trajectory::{self, Reference, TrajectoryError};
 use dp::{DpData, DpError, DpModel};
+use exact::barrier::{Barrier, CurveOptions, CurvePoint};
+use exact::{ExactModel, ExactOptions};
 use projected::{JointDrive, JointRow, PathSamples, SampleError, SampleLayout};
 
 /// Energy functions of one motion operation on a common t_f grid.
@@ -61,6 +63,9 @@ pub enum ScalingError {
     /// The DP failed.
     #[error(transparent)]
     Dp(#[from] DpError),
+    /// The exact method failed.
+    #[error(transparent)]
+    Exact(#[from] exact::ExactError),
 }
 
 /// Everything the DP, the baselines and the traceback need for one operation.
@@ -75,6 +80,9 @@ pub struct OperationScaling {
     /// The refinement runs near T0 (runs 1..=refine of [`DpGrid::level`]): ever shorter ranges
     /// with ever finer lateness steps, on the same path samples.
     pub fine: Vec<DpModel>,
+    /// How [`try_curves`](Self::try_curves) computes the dynamic energy function (the cell's
+    /// `energy_method`; the DP for [`from_parts`](Self::from_parts)).
+    pub method: EnergyMethod,
 }
 
 /// Motor constants of a robot in the DP's form.
@@ -198,7 +206,9 @@ impl OperationScaling {
         let robot = RobotModel::from_robot(decl).map_err(ScalingError::Dynamics)?;
         let reference =
             trajectory::reference(cell, op, &robot).map_err(ScalingError::Trajectory)?;
-        Self::from_parts(robot, reference, grid, cell.settings.regeneration)
+        let mut s = Self::from_parts(robot, reference, grid, cell.settings.regeneration)?;
+        s.method = cell.settings.energy_method;
+        Ok(s)
     }
 
     /// The same from a robot model and a reference already at hand.
@@ -224,6 +234,7 @@ impl OperationScaling {
             reference,
             dp,
             fine,
+            method: EnergyMethod::Dp,
         })
     }
 
@@ -307,6 +318,56 @@ impl OperationScaling {
         let (durations, dynamic) = self.dynamic_curve();
         let (dynamic, _) = finish_then_hold(&durations, &dynamic, self.holding_powers().1);
         self.curves_from(durations, dynamic)
+    }
+
+    /// The energy functions by [`method`](Self::method): [`curves`](Self::curves) for the DP;
+    /// for the exact method its points ([`exact_points`](Self::exact_points)), then the last
+    /// motion and holding still at the end pose up to stretch·T0.
+    pub fn try_curves(&self) -> Result<EnergyCurves, ScalingError> {
+        if self.method == EnergyMethod::Dp {
+            return Ok(self.curves());
+        }
+        let (_, pts) = self.exact_points()?;
+        let mut durations: Vec<f64> = pts.iter().map(|p| p.duration).collect();
+        let mut dynamic: Vec<f64> = pts.iter().map(|p| p.energy).collect();
+        let top = self.dp.grid.stretch * self.dp.t0;
+        if let (Some(&t), Some(&e)) = (durations.last(), dynamic.last())
+            && t < top * (1.0 - 1e-12)
+        {
+            durations.push(top);
+            dynamic.push(e + self.holding_powers().1 * (top - t));
+        }
+        let (dynamic, _) = finish_then_hold(&durations, &dynamic, self.holding_powers().1);
+        Ok(self.curves_from(durations, dynamic))
+    }
+
+    /// The exact method's points (`scaling::exact::barrier`) from T0 to the duration where
+    /// slowing down stops saving energy or to stretch·T0 (the last point then exactly there),
+    /// with the model they were computed on.
+    pub fn exact_points(&self) -> Result<(ExactModel, Vec<CurvePoint>), ScalingError> {
+        let m = ExactModel::new(self, &ExactOptions::default())?;
+        let top = self.dp.grid.stretch * self.dp.t0;
+        let opts = CurveOptions {
+            stretch: self.dp.grid.stretch,
+            ..CurveOptions::default()
+        };
+        let mut b = Barrier::new(&m);
+        let mut pts = b.curve(&opts)?;
+        if pts.last().is_some_and(|p| p.duration > top) {
+            let end = b.at_most(top, &pts)?;
+            pts.retain(|p| p.duration < end.duration);
+            pts.push(end);
+        }
+        Ok((m, pts))
+    }
+
+    /// The exact method's motion for duration `duration`: the optimum with duration at most
+    /// `duration` (shorter only where slowing down stops saving energy; the trajectory then
+    /// holds still at the end pose).
+    pub fn exact_motion(&self, duration: f64) -> Result<(ExactModel, CurvePoint), ScalingError> {
+        let (m, pts) = self.exact_points()?;
+        let p = Barrier::new(&m).at_most(duration, &pts)?;
+        Ok((m, p))
     }
 
     /// The duration of the motion that the energy function at `duration` stands for: `duration`
@@ -457,7 +518,7 @@ pub fn cell_energy_with(
                 return Ok(None);
             }
             let s = OperationScaling::new(cell, OpId(i), grid)?;
-            let c = s.curves();
+            let c = s.try_curves()?;
             progress();
             Ok(Some(c))
         })

@@ -9,6 +9,7 @@
 
 use super::dp::{self, NuProfile};
 use super::{OperationScaling, ScalingError};
+use crate::model::EnergyMethod;
 use crate::trajectory::export::{self, Sampled, Table};
 
 /// How the reference is stretched to the new duration.
@@ -57,6 +58,34 @@ pub(crate) fn ticks(duration: f64, period: f64) -> Vec<f64> {
     t
 }
 
+/// The exact method's motion at `duration` as a profile, and the energy of the trajectory of
+/// that duration (the motion, then holding still at the end pose for what it leaves).
+fn exact_profile(s: &OperationScaling, duration: f64) -> Result<(NuProfile, f64), ScalingError> {
+    let (t0, max) = (s.dp.t0, s.dp.t0 * s.dp.grid.stretch);
+    if !(duration.is_finite() && duration >= t0 * (1.0 - 1e-9) && duration <= max * (1.0 + 1e-9)) {
+        return Err(dp::DpError::OutOfRange {
+            duration,
+            min: t0,
+            max,
+        }
+        .into());
+    }
+    let (m, p) = s.exact_motion(duration)?;
+    let timing = p.timing(&m);
+    let hold = s.holding_powers().1;
+    let energy = p.energy + hold * (duration - p.duration).max(0.0);
+    let profile = NuProfile {
+        tau: timing.tau,
+        nu: timing.nu,
+        t: timing.t,
+        u: timing.u,
+        duration: p.duration,
+        dp_energy: p.energy,
+        path_energy: p.energy,
+    };
+    Ok((profile, energy))
+}
+
 /// The trajectory of `s` at `duration` with `strategy`, sampled every `period` seconds.
 pub fn trace(
     s: &OperationScaling,
@@ -66,6 +95,7 @@ pub fn trace(
 ) -> Result<Traced, ScalingError> {
     let m = &s.dp;
     let (profile, dp_energy) = match strategy {
+        Strategy::Dynamic if s.method == EnergyMethod::Exact => exact_profile(s, duration)?,
         Strategy::Dynamic => {
             // The motion the energy function stands for (it may end early and hold), from the
             // run the function takes its value from there.

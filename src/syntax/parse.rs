@@ -265,6 +265,7 @@ const LINE_WORDS: &[&str] = &[
     "scaling",
     "regeneration",
     "dp",
+    "energy_method",
     "topp_points",
     "pwl_tolerance",
     "solver",

@@ -1,0 +1,855 @@
+//! The exact problem of [`ExactModel`] solved fast, by a primal log-barrier Newton method on its
+//! chain structure: the default energy functions.
+//!
+//! Every term of the problem — a quadrature node's energy, a segment's time, a limit row at a
+//! segment's end, the bounds of one β — depends on the β of at most two neighbouring grid
+//! points, so the Newton system is tridiagonal, plus one rank-one term for a duration limit
+//! (Sherman–Morrison), and a Newton step costs O(segments). Clarabel ([`ExactModel::solve`])
+//! factors the same problem as a general sparse cone program and adds the limit rows lazily:
+//! 0.6–1.4 s per duration against a few milliseconds here. No Rust crate offers a banded barrier
+//! method, hence this module; Clarabel stays the independent check (`tests/exact.rs`).
+//!
+//! - Barrier problem (design.md, "the convex view"; Boyd & Vandenberghe ch. 11): minimise
+//!   `E_μ(β) + λ T(β) − μ Σ log(slack)` over the β at the grid points, the slacks those of
+//!   `0 ≤ β ≤ β_max`, of every acceleration and torque row at both ends of every segment (eq.
+//!   4–5, with the segment's u), and of `T(β) ≤ t_f` when a duration limit is given. `full`
+//!   sums the node energies; `bus` and `none` clip them at zero per node (per joint and node),
+//!   each `max(g, 0)` smoothed by its own barrier epigraph `min_s {w s − μ log(s − g) − μ log s}`,
+//!   which has a closed form.
+//! - Energy function (Everett): for λ ≥ 0 the minimiser of `E + λ T` is the least-energy
+//!   profile at its own duration T(λ), and −λ is dE/dT there. Sweeping λ down from large values
+//!   to 0 gives exact points of E*(t_f) from T0 to T* (where the duration stops binding),
+//!   refined until the chord between neighbours is within [`CurveOptions::tolerance`] of their
+//!   tangents (a certified distance to the convex curve).
+//! - Viscous friction makes a node's energy non-convex in β: each term's 2×2 Hessian is
+//!   projected onto the positive semidefinite cone, so the Newton direction still descends, and
+//!   the method converges to a local optimum (the Clarabel solver's majorise–minimise does the
+//!   same); the reported energy is the true energy of the profile found.
+//! - Reported energies are [`ExactModel::energy_of`] at the profile (the clipping exact, not
+//!   smoothed); the profile is strictly feasible, so no value is below the optimum.
+
+use super::{ExactError, ExactModel, Timing};
+use crate::model::Regeneration;
+
+/// A value with its gradient and Hessian in two variables (forward-mode, second order): the
+/// β of a segment's two ends.
+#[derive(Debug, Clone, Copy, Default)]
+struct D2 {
+    v: f64,
+    g: [f64; 2],
+    /// ∂², ∂ first ∂ second, ∂² second.
+    h: [f64; 3],
+}
+
+impl D2 {
+    fn lin(v: f64, g0: f64, g1: f64) -> D2 {
+        D2 {
+            v,
+            g: [g0, g1],
+            h: [0.0; 3],
+        }
+    }
+    /// `self + k·o`.
+    fn axpy(self, k: f64, o: D2) -> D2 {
+        D2 {
+            v: self.v + k * o.v,
+            g: [self.g[0] + k * o.g[0], self.g[1] + k * o.g[1]],
+            h: [
+                self.h[0] + k * o.h[0],
+                self.h[1] + k * o.h[1],
+                self.h[2] + k * o.h[2],
+            ],
+        }
+    }
+    fn scale(self, k: f64) -> D2 {
+        D2::default().axpy(k, self)
+    }
+    fn plus(self, c: f64) -> D2 {
+        D2 {
+            v: self.v + c,
+            ..self
+        }
+    }
+    fn mul(self, o: D2) -> D2 {
+        let (a, b) = (self, o);
+        D2 {
+            v: a.v * b.v,
+            g: [a.g[0] * b.v + b.g[0] * a.v, a.g[1] * b.v + b.g[1] * a.v],
+            h: [
+                a.h[0] * b.v + b.h[0] * a.v + 2.0 * a.g[0] * b.g[0],
+                a.h[1] * b.v + b.h[1] * a.v + a.g[0] * b.g[1] + a.g[1] * b.g[0],
+                a.h[2] * b.v + b.h[2] * a.v + 2.0 * a.g[1] * b.g[1],
+            ],
+        }
+    }
+    /// `f(self)` from `f`, `f'` and `f''` at `self.v`.
+    fn chain(self, f: f64, f1: f64, f2: f64) -> D2 {
+        let g = self.g;
+        D2 {
+            v: f,
+            g: [f1 * g[0], f1 * g[1]],
+            h: [
+                f1 * self.h[0] + f2 * g[0] * g[0],
+                f1 * self.h[1] + f2 * g[0] * g[1],
+                f1 * self.h[2] + f2 * g[1] * g[1],
+            ],
+        }
+    }
+    fn sqrt(self) -> D2 {
+        let s = self.v.sqrt();
+        self.chain(s, 0.5 / s, -0.25 / (s * self.v))
+    }
+    fn recip(self) -> D2 {
+        let r = 1.0 / self.v;
+        self.chain(r, -r * r, 2.0 * r * r * r)
+    }
+}
+
+/// The minimiser of `w s − μ log(s − g) − μ log s` (the barrier epigraph of `w·max(g, 0)`):
+/// `w s² − (w g + 2μ) s + μ g = 0`, written without cancellation on either side of 0. Returns
+/// `s` and `s − g`.
+fn clip_s(g: f64, w: f64, mu: f64) -> (f64, f64) {
+    let wg = w * g;
+    let r = (wg * wg + 4.0 * mu * mu).sqrt();
+    if g >= 0.0 {
+        let small = 4.0 * mu * mu / (r + wg);
+        (
+            (wg + 2.0 * mu + r) / (2.0 * w),
+            (2.0 * mu + small) / (2.0 * w),
+        )
+    } else {
+        let s = (2.0 * mu + 4.0 * mu * mu / (r - wg)) / (2.0 * w);
+        (s, s - g)
+    }
+}
+
+/// The 2×2 block `[h0 h1; h1 h2]` projected onto the positive semidefinite cone.
+fn psd(h: [f64; 3]) -> [f64; 3] {
+    if h[0] >= 0.0 && h[2] >= 0.0 && h[0] * h[2] >= h[1] * h[1] {
+        return h;
+    }
+    let m = 0.5 * (h[0] + h[2]);
+    let r = (0.25 * (h[0] - h[2]).powi(2) + h[1] * h[1]).sqrt();
+    let top = m + r;
+    if top <= 0.0 {
+        return [0.0; 3];
+    }
+    // Eigenvector of the larger eigenvalue.
+    let (x, y) = if h[1].abs() > 1e-300 {
+        (h[1], top - h[0])
+    } else if h[0] >= h[2] {
+        (1.0, 0.0)
+    } else {
+        (0.0, 1.0)
+    };
+    let n = x * x + y * y;
+    [top * x * x / n, top * x * y / n, top * y * y / n]
+}
+
+/// Gradient and tridiagonal Hessian of a sum of two-point terms.
+#[derive(Debug, Clone, Default)]
+struct Band {
+    f: f64,
+    g: Vec<f64>,
+    diag: Vec<f64>,
+    off: Vec<f64>,
+}
+
+impl Band {
+    fn reset(&mut self, n: usize) {
+        self.f = 0.0;
+        for v in [&mut self.g, &mut self.diag] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        self.off.clear();
+        self.off.resize(n.saturating_sub(1), 0.0);
+    }
+
+    /// Adds term `t` over points `(i, i + 1)`, its Hessian made positive semidefinite.
+    #[inline]
+    fn add(&mut self, i: usize, t: D2) {
+        self.f += t.v;
+        self.g[i] += t.g[0];
+        self.g[i + 1] += t.g[1];
+        let h = psd(t.h);
+        self.diag[i] += h[0];
+        self.off[i] += h[1];
+        self.diag[i + 1] += h[2];
+    }
+
+    /// Adds `min_s {w s − μ log(s − g) − μ log s}`, the barrier epigraph of `w·max(g, 0)` with
+    /// s at its minimiser ([`clip_s`]), over points `(i, i + 1)`. By the envelope theorem its
+    /// gradient is `(μ/r) ∇g` (r = s − g) and its Hessian `μ/(r² + s²) ∇g ∇gᵀ + (μ/r) ∇²g`
+    /// (∇²g projected).
+    fn epigraph(&mut self, i: usize, g: D2, w: f64, mu: f64) {
+        let (s, r) = clip_s(g.v, w, mu);
+        self.f += w * s - mu * r.ln() - mu * s.ln();
+        let k1 = mu / r;
+        self.g[i] += k1 * g.g[0];
+        self.g[i + 1] += k1 * g.g[1];
+        let kap = mu / (r * r + s * s);
+        let h = psd(g.h);
+        self.diag[i] += kap * g.g[0] * g.g[0] + k1 * h[0];
+        self.off[i] += kap * g.g[0] * g.g[1] + k1 * h[1];
+        self.diag[i + 1] += kap * g.g[1] * g.g[1] + k1 * h[2];
+    }
+}
+
+/// What the barrier problem minimises besides the energy.
+#[derive(Debug, Clone, Copy)]
+struct Weights {
+    /// Barrier parameter, J.
+    mu: f64,
+    /// Price of time λ, W (the objective has `λ T`).
+    lambda: f64,
+}
+
+/// One exact point of an energy function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurvePoint {
+    /// Duration of the motion, s.
+    pub duration: f64,
+    /// Its energy ([`ExactModel::energy_of`]), J.
+    pub energy: f64,
+    /// dE/dt_f there, J/s (−λ).
+    pub slope: f64,
+    /// β at the model's grid points.
+    pub beta: Vec<f64>,
+    /// The same point's centre at the larger barrier parameter of clipped energies (where the
+    /// next point starts).
+    smooth: Vec<f64>,
+}
+
+impl CurvePoint {
+    /// The profile as a timing.
+    pub fn timing(&self, model: &ExactModel) -> Timing {
+        Timing::from_beta(&model.tau, &self.beta)
+    }
+}
+
+/// Settings of the energy-function sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurveOptions {
+    /// Longest duration, as a multiple of T0.
+    pub stretch: f64,
+    /// Largest distance, relative to the energy, between the chord of two neighbouring points
+    /// and their tangents (the curve lies in between).
+    pub tolerance: f64,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            stretch: 5.0,
+            tolerance: 5e-4,
+        }
+    }
+}
+
+/// The barrier method's state and buffers for one model (no allocation per Newton step).
+pub struct Barrier<'m> {
+    m: &'m ExactModel,
+    /// Energy scale for tolerances, J.
+    scale: f64,
+    cur: Band,
+    trial: Band,
+    /// Duration and its gradient and Hessian at `cur` / `trial`.
+    t_cur: Band,
+    t_trial: Band,
+    step: Vec<f64>,
+    ldl: (Vec<f64>, Vec<f64>),
+    /// Newton steps taken.
+    pub newton_steps: usize,
+    /// Halvings in the line search.
+    pub backtracks: usize,
+}
+
+/// Final barrier parameter, relative to the energy scale: `full` (smooth, cheap) and the
+/// clipped modes (each final centring costs more; 1e-8 is within 0.003 % of Clarabel's optimum
+/// on the test paths, 1e-9 within 0.0015 % at 1.5 times the Newton steps).
+const MU_FINAL: f64 = 1e-9;
+const MU_FINAL_CLIPPED: f64 = 1e-8;
+/// Where the points of clipped modes are centred first, and the factor between centrings.
+const MU_CLIPPED: f64 = 1e-6;
+const MU_STEP: f64 = 0.1;
+/// First centring of a sweep.
+const MU_START: f64 = 1e-5;
+/// λ between the sweep's first points.
+const LAMBDA_STEP: f64 = 0.35;
+const MAX_NEWTON: usize = 200;
+
+impl<'m> Barrier<'m> {
+    /// A solver for `m`.
+    pub fn new(m: &'m ExactModel) -> Barrier<'m> {
+        let e = m.energy_of(&m.ub);
+        Barrier {
+            m,
+            scale: if e.is_finite() {
+                e.abs().max(1e-3)
+            } else {
+                1.0
+            },
+            cur: Band::default(),
+            trial: Band::default(),
+            t_cur: Band::default(),
+            t_trial: Band::default(),
+            step: Vec::new(),
+            ldl: (Vec::new(), Vec::new()),
+            newton_steps: 0,
+            backtracks: 0,
+        }
+    }
+
+    /// The final barrier parameter of this model's regeneration mode.
+    fn mu_final(&self) -> f64 {
+        match self.m.regen {
+            Regeneration::Full => MU_FINAL,
+            _ => MU_FINAL_CLIPPED,
+        }
+    }
+
+    /// The barrier objective at `beta` into `out` (its duration into `dur`); false where
+    /// `beta` is not strictly feasible.
+    fn eval(&self, beta: &[f64], w: Weights, out: &mut Band, dur: &mut Band) -> bool {
+        let m = self.m;
+        let n = m.tau.len();
+        out.reset(n);
+        dur.reset(n);
+        for (p, (&b, &ub)) in beta.iter().zip(&m.ub).enumerate() {
+            if !(b > 0.0 && b < ub) {
+                return false;
+            }
+            // −μ log(β (β_max − β)), one log
+            let p2 = b * (ub - b);
+            let d1 = -w.mu * (ub - 2.0 * b) / p2;
+            let d2 = w.mu * (1.0 / (b * b) + 1.0 / ((ub - b) * (ub - b)));
+            let t = D2::lin(b, 1.0, 0.0).chain(-w.mu * p2.ln(), d1, d2);
+            // A one-point term: on (p, p + 1), or (p − 1, p) at the last point.
+            if p + 1 < n {
+                out.add(p, t);
+            } else {
+                out.add(
+                    p - 1,
+                    D2 {
+                        v: t.v,
+                        g: [0.0, t.g[0]],
+                        h: [0.0, 0.0, t.h[0]],
+                    },
+                );
+            }
+        }
+        for i in 0..n - 1 {
+            let (b0, b1) = (beta[i], beta[i + 1]);
+            let d = m.tau[i + 1] - m.tau[i];
+            let r = D2::lin(b0, 1.0, 0.0)
+                .sqrt()
+                .axpy(1.0, D2::lin(b1, 0.0, 1.0).sqrt());
+            dur.add(i, r.recip().scale(2.0 * d)); // eq. (13)
+            let u = D2::lin((b1 - b0) / (2.0 * d), -0.5 / d, 0.5 / d);
+            if !self.segment_energy(i, (b0, b1), u, w.mu, out)
+                || !self.segment_limits(i, (b0, b1), u, w.mu, out)
+            {
+                return false;
+            }
+        }
+        self.add_duration(w, out, dur)
+    }
+
+    /// The energy terms of segment `i`'s quadrature nodes.
+    fn segment_energy(
+        &self,
+        i: usize,
+        (b0, b1): (f64, f64),
+        u: D2,
+        mu: f64,
+        out: &mut Band,
+    ) -> bool {
+        let m = self.m;
+        let k = m.nodes.len() / (m.tau.len() - 1);
+        let mut full = D2::default();
+        for q in i * k..(i + 1) * k {
+            let node = m.nodes[q];
+            let x = node.x;
+            let bq = D2::lin((1.0 - x) * b0 + x * b1, 1.0 - x, x);
+            if bq.v <= 0.0 {
+                return false;
+            }
+            let nu = bq.sqrt();
+            let inv = nu.recip();
+            let rows = &m.node_rows[q * m.dof..(q + 1) * m.dof];
+            let mut sum = D2::default();
+            for (r, dr) in rows.iter().zip(&m.drives) {
+                // eq. (5), then P/ν of eq. (7): k T²/ν + e q0' T
+                let t = u.scale(r.a).axpy(r.b, bq).axpy(r.c, nu).plus(r.d);
+                let f = t.mul(t).mul(inv).scale(dr.copper).axpy(dr.emf * r.dq, t);
+                match m.regen {
+                    Regeneration::None => out.epigraph(i, f, node.w, mu),
+                    _ => sum = sum.axpy(1.0, f),
+                }
+            }
+            match m.regen {
+                Regeneration::Full => full = full.axpy(node.w, sum),
+                Regeneration::Bus => out.epigraph(i, sum, node.w, mu),
+                Regeneration::None => {}
+            }
+        }
+        if m.regen == Regeneration::Full {
+            out.add(i, full);
+        }
+        true
+    }
+
+    /// The barriers of the acceleration and torque rows at both ends of segment `i`.
+    fn segment_limits(
+        &self,
+        i: usize,
+        (b0, b1): (f64, f64),
+        u: D2,
+        mu: f64,
+        out: &mut Band,
+    ) -> bool {
+        let m = self.m;
+        let mut total = D2::default();
+        for end in 0..2 {
+            let bt = if end == 0 {
+                D2::lin(b0, 1.0, 0.0)
+            } else {
+                D2::lin(b1, 0.0, 1.0)
+            };
+            let nu = bt.sqrt();
+            let rows = &m.end_rows[(2 * i + end) * m.dof..(2 * i + end + 1) * m.dof];
+            for (r, bd) in rows.iter().zip(&m.bounds) {
+                let acc = u.scale(r.dq).axpy(r.ddq, bt); // eq. (4)
+                let tq = u.scale(r.a).axpy(r.b, bt).axpy(r.c, nu).plus(r.d); // eq. (5)
+                for (v, lim) in [(acc, bd.acceleration), (tq, bd.torque)] {
+                    if !lim.is_finite() {
+                        continue;
+                    }
+                    // −μ log(L − v) − μ log(L + v) = −μ log(L² − v²)
+                    let gap = lim * lim - v.v * v.v;
+                    if !(gap > 0.0 && v.v.abs() < lim) {
+                        return false;
+                    }
+                    let d1 = 2.0 * mu * v.v / gap;
+                    let d2 = 2.0 * mu * (lim * lim + v.v * v.v) / (gap * gap);
+                    total = total.axpy(1.0, v.chain(-mu * gap.ln(), d1, d2));
+                }
+            }
+        }
+        out.add(i, total);
+        true
+    }
+
+    /// Adds `λ T` (its Hessian only for λ ≥ 0, where it is convex).
+    fn add_duration(&self, w: Weights, out: &mut Band, dur: &Band) -> bool {
+        out.f += w.lambda * dur.f;
+        let k = w.lambda.max(0.0);
+        for (o, g) in out.g.iter_mut().zip(&dur.g) {
+            *o += w.lambda * g;
+        }
+        for (o, h) in out.diag.iter_mut().zip(&dur.diag) {
+            *o += k * h;
+        }
+        for (o, h) in out.off.iter_mut().zip(&dur.off) {
+            *o += k * h;
+        }
+        true
+    }
+
+    /// The Newton step of `cur` into `self.step` and its decrement, or `None` if the band is
+    /// not positive definite even after regularisation.
+    fn newton_step(&mut self) -> Option<f64> {
+        let big = self.cur.diag.iter().fold(0.0f64, |a, &d| a.max(d.abs()));
+        let mut reg = 1e-14 * big.max(1e-300);
+        for _ in 0..8 {
+            if !self.factor(reg) {
+                reg *= 100.0;
+                continue;
+            }
+            self.step.clear();
+            self.step.extend(self.cur.g.iter().map(|g| -g));
+            solve_ldl(&self.ldl, &mut self.step);
+            let dec: f64 = -self
+                .cur
+                .g
+                .iter()
+                .zip(&self.step)
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
+            return (dec.is_finite() && self.step.iter().all(|s| s.is_finite())).then_some(dec);
+        }
+        None
+    }
+
+    /// LDLᵀ of the band of `cur` plus `reg` on the diagonal.
+    fn factor(&mut self, reg: f64) -> bool {
+        let (d, l) = &mut self.ldl;
+        let n = self.cur.diag.len();
+        d.clear();
+        l.clear();
+        let mut prev = self.cur.diag[0] + reg;
+        if prev <= 0.0 {
+            return false;
+        }
+        d.push(prev);
+        for i in 0..n - 1 {
+            let li = self.cur.off[i] / prev;
+            let di = self.cur.diag[i + 1] + reg - li * self.cur.off[i];
+            if di <= 0.0 || !di.is_finite() {
+                return false;
+            }
+            l.push(li);
+            d.push(di);
+            prev = di;
+        }
+        true
+    }
+
+    /// Newton's method with backtracking from `beta` (strictly feasible) at weights `w`, to a
+    /// decrement of `tol` J.
+    fn center(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
+        let mut cur = std::mem::take(&mut self.cur);
+        let mut t_cur = std::mem::take(&mut self.t_cur);
+        let ok = self.eval(beta, w, &mut cur, &mut t_cur);
+        self.cur = cur;
+        self.t_cur = t_cur;
+        if !ok {
+            return Err(ExactError::Solver {
+                status: "barrier start not strictly feasible".into(),
+            });
+        }
+        let mut trial_beta = beta.to_vec();
+        for _ in 0..MAX_NEWTON {
+            let Some(dec) = self.newton_step() else {
+                return Err(ExactError::Solver {
+                    status: "barrier Newton system not positive definite".into(),
+                });
+            };
+            if dec <= tol {
+                return Ok(());
+            }
+            self.newton_steps += 1;
+            let mut alpha = 1.0;
+            loop {
+                for ((t, b), s) in trial_beta.iter_mut().zip(beta.iter()).zip(&self.step) {
+                    *t = b + alpha * s;
+                }
+                let mut trial = std::mem::take(&mut self.trial);
+                let mut t_trial = std::mem::take(&mut self.t_trial);
+                let ok = self.eval(&trial_beta, w, &mut trial, &mut t_trial);
+                let better = ok && trial.f <= self.cur.f - 1e-4 * alpha * dec;
+                self.trial = trial;
+                self.t_trial = t_trial;
+                if better {
+                    beta.copy_from_slice(&trial_beta);
+                    std::mem::swap(&mut self.cur, &mut self.trial);
+                    std::mem::swap(&mut self.t_cur, &mut self.t_trial);
+                    break;
+                }
+                alpha *= 0.5;
+                self.backtracks += 1;
+                if alpha < 1e-10 {
+                    // No progress at this precision: as centred as it gets.
+                    return Ok(());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Centres at λ, μ lowered from `mu0` to the final value.
+    fn solve_at(&mut self, beta: &mut [f64], lambda: f64, mu0: f64) -> Result<(), ExactError> {
+        let mut mu = mu0;
+        loop {
+            let w = Weights {
+                mu: mu * self.scale,
+                lambda,
+            };
+            let last = mu <= self.mu_final() * 1.0001;
+            let tol = if last { 1e-10 } else { 1e-2 * mu } * self.scale;
+            self.center(beta, w, tol)?;
+            if last {
+                return Ok(());
+            }
+            mu = (mu * (MU_STEP)).max(self.mu_final());
+        }
+    }
+
+    /// The point at λ from a neighbour's smooth profile `from`. Clipped energies have kinks
+    /// smoothed over μ: each point is centred at a larger μ first (from the neighbour's centre
+    /// there, which is kept as `smooth`: raising μ from a final centre, close to the limits,
+    /// took 40–90 damped steps), then μ is lowered to the final value.
+    fn point_at(&mut self, from: &[f64], lambda: f64) -> Result<CurvePoint, ExactError> {
+        let mut beta = from.to_vec();
+        let smooth = match self.m.regen {
+            Regeneration::Full => None,
+            _ => {
+                let w = Weights {
+                    mu: MU_CLIPPED * self.scale,
+                    lambda,
+                };
+                self.center(&mut beta, w, 1e-2 * MU_CLIPPED * self.scale)?;
+                Some(beta.clone())
+            }
+        };
+        let mu0 = match smooth {
+            Some(_) => MU_CLIPPED * MU_STEP,
+            None => self.mu_final(),
+        };
+        self.solve_at(&mut beta, lambda, mu0)?;
+        Ok(CurvePoint {
+            duration: Timing::from_beta(&self.m.tau, &beta).duration(),
+            energy: self.m.energy_of(&beta),
+            slope: -lambda,
+            smooth: smooth.unwrap_or_else(|| beta.clone()),
+            beta,
+        })
+    }
+
+    /// A strictly feasible start: β = c·β_max for the largest c tried that satisfies every row.
+    fn start(&self) -> Option<Vec<f64>> {
+        let w = Weights {
+            mu: 1.0,
+            lambda: 0.0,
+        };
+        let (mut a, mut b) = (Band::default(), Band::default());
+        [0.98, 0.9, 0.75, 0.5, 0.3, 0.15, 0.05, 0.01]
+            .into_iter()
+            .map(|c| self.m.ub.iter().map(|u| c * u).collect::<Vec<f64>>())
+            .find(|beta| self.eval(beta, w, &mut a, &mut b))
+    }
+
+    /// The optimum with duration at most `limit`, from the points of [`curve`](Self::curve):
+    /// the point at the λ whose duration is `limit` (to 1e-7 of it, on the short side; regula
+    /// falsi in log λ between the points around it), or the curve's last point when `limit`
+    /// lies beyond it.
+    pub fn at_most(&mut self, limit: f64, curve: &[CurvePoint]) -> Result<CurvePoint, ExactError> {
+        let t0 = self.m.t0;
+        if !(limit.is_finite() && limit >= t0 * (1.0 - 1e-12)) {
+            return Err(ExactError::Infeasible { duration: limit });
+        }
+        let i = curve.partition_point(|p| p.duration <= limit);
+        let Some(lo) = i.checked_sub(1).and_then(|j| curve.get(j)) else {
+            // Below the first point (T0 itself, up to rounding): that point, or nothing.
+            return match curve.first() {
+                Some(p) if limit >= p.duration * (1.0 - 1e-9) => Ok(p.clone()),
+                _ => Err(ExactError::Infeasible { duration: limit }),
+            };
+        };
+        // Beyond the last point, slowing down saves nothing more: that motion.
+        let Some(hi) = curve.get(i) else {
+            return Ok(lo.clone());
+        };
+        if (limit - lo.duration) <= 1e-7 * limit || !(hi.slope.is_finite() && lo.slope < 0.0) {
+            return Ok(lo.clone());
+        }
+        // Bracket: `short` has duration ≤ limit (larger λ), `long` beyond it.
+        let (mut short, mut long) = (lo.clone(), hi.clone());
+        let key = |p: &CurvePoint| (-p.slope).max(1e-300).ln();
+        let mut side = 0i8;
+        for _ in 0..60 {
+            let (fs, fl) = (short.duration - limit, long.duration - limit);
+            let (ks, kl) = (key(&short), key(&long));
+            // Illinois: halve the stale end's weight when one end repeats.
+            let (ws, wl) = match side {
+                1 => (0.5, 1.0),
+                -1 => (1.0, 0.5),
+                _ => (1.0, 1.0),
+            };
+            let k = if long.slope < 0.0 {
+                (ks * fl * wl - kl * fs * ws) / (fl * wl - fs * ws)
+            } else {
+                ks - std::f64::consts::LN_2
+            };
+            let from = if limit - short.duration < long.duration - limit {
+                &short.smooth
+            } else {
+                &long.smooth
+            };
+            let p = self.point_at(&from.clone(), k.exp())?;
+            if p.duration <= limit {
+                short = p;
+                side = if side == -1 { 1 } else { -1 };
+            } else {
+                long = p;
+                side = if side == 1 { -1 } else { 1 };
+            }
+            if limit - short.duration <= 1e-7 * limit {
+                break;
+            }
+        }
+        Ok(short)
+    }
+
+    /// Exact points of the energy function from T0 to the duration where slowing down stops
+    /// saving energy, or to just past `stretch·T0`.
+    pub fn curve(&mut self, opts: &CurveOptions) -> Result<Vec<CurvePoint>, ExactError> {
+        let m = self.m;
+        let top = opts.stretch * m.t0;
+        let reference = CurvePoint {
+            duration: Timing::from_beta(&m.tau, &m.ub).duration(),
+            energy: m.energy_of(&m.ub),
+            slope: f64::NEG_INFINITY,
+            beta: m.ub.clone(),
+            smooth: Vec::new(),
+        };
+        let mut beta = self
+            .start()
+            .ok_or(ExactError::Infeasible { duration: top })?;
+        // Centred from a large μ down to where the points start (module doc).
+        let mut lambda = 1e3 * self.scale / m.t0;
+        let smooth_mu = match m.regen {
+            Regeneration::Full => self.mu_final(),
+            _ => MU_CLIPPED,
+        };
+        let mut mu = MU_START;
+        loop {
+            let w = Weights {
+                mu: mu * self.scale,
+                lambda,
+            };
+            self.center(&mut beta, w, 1e-2 * mu * self.scale)?;
+            if mu <= smooth_mu * 1.0001 {
+                break;
+            }
+            mu = (mu * 0.1).max(smooth_mu);
+        }
+        // λ high enough that the first point lies within 0.1 % of T0.
+        let mut first = self.point_at(&beta, lambda)?;
+        while first.duration > m.t0 * 1.001 && lambda < 1e12 * self.scale / m.t0 {
+            lambda *= 8.0;
+            let from = first.smooth.clone();
+            first = self.point_at(&from, lambda)?;
+        }
+        let mut pts = vec![reference, first];
+        let floor = 1e-7 * self.scale / m.t0;
+        while let Some(last) = pts.last() {
+            if last.duration >= top || last.slope == 0.0 {
+                break;
+            }
+            lambda = if lambda > floor {
+                lambda * LAMBDA_STEP
+            } else {
+                0.0
+            };
+            let from = last.smooth.clone();
+            let p = self.point_at(&from, lambda)?;
+            pts.push(p);
+        }
+        self.refine(&mut pts, opts)?;
+        Ok(pts)
+    }
+
+    /// Inserts points between neighbours whose chord is farther than the tolerance from their
+    /// tangents.
+    fn refine(&mut self, pts: &mut Vec<CurvePoint>, opts: &CurveOptions) -> Result<(), ExactError> {
+        let mut i = 1;
+        let mut inserted = 0;
+        while i + 1 < pts.len() && inserted < 400 {
+            let (a, b) = (&pts[i], &pts[i + 1]);
+            let (la, lb) = (-a.slope, -b.slope);
+            let gap = if la > lb && b.duration > a.duration {
+                let tx = (b.energy - a.energy + lb * b.duration - la * a.duration) / (lb - la);
+                let tx = tx.clamp(a.duration, b.duration);
+                let chord = a.energy
+                    + (b.energy - a.energy) * (tx - a.duration) / (b.duration - a.duration);
+                chord - (a.energy - la * (tx - a.duration))
+            } else {
+                0.0
+            };
+            if gap > opts.tolerance * b.energy.abs().max(1e-9) && la > 0.0 {
+                let lambda = if lb > 0.0 { (la * lb).sqrt() } else { 0.5 * la };
+                let from = a.smooth.clone();
+                let p = self.point_at(&from, lambda)?;
+                if p.duration > pts[i].duration && p.duration < pts[i + 1].duration {
+                    pts.insert(i + 1, p);
+                    inserted += 1;
+                    continue;
+                }
+            }
+            i += 1;
+        }
+        Ok(())
+    }
+}
+
+/// `x ← L⁻ᵀ D⁻¹ L⁻¹ x` for the factors of [`Barrier::factor`].
+fn solve_ldl((d, l): &(Vec<f64>, Vec<f64>), x: &mut [f64]) {
+    let n = x.len();
+    for i in 0..n - 1 {
+        x[i + 1] -= l[i] * x[i];
+    }
+    for (xi, di) in x.iter_mut().zip(d) {
+        *xi /= di;
+    }
+    for i in (0..n - 1).rev() {
+        x[i] -= l[i] * x[i + 1];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Finite differences of a D2 expression against its derivatives.
+    #[test]
+    fn second_order_derivatives_match_finite_differences() {
+        let f = |b0: f64, b1: f64| {
+            let x = D2::lin(b0, 1.0, 0.0);
+            let y = D2::lin(b1, 0.0, 1.0);
+            let bq = x.scale(0.3).axpy(0.7, y);
+            let nu = bq.sqrt();
+            let t = x.scale(-2.0).axpy(1.5, y).axpy(0.4, nu).plus(0.2);
+            let e = t.mul(t).mul(nu.recip()).scale(0.7).axpy(-0.3, t);
+            e.axpy(1.0, bq.recip().scale(0.1))
+        };
+        let (b0, b1, h) = (0.6, 0.4, 1e-5);
+        let c = f(b0, b1);
+        let g0 = (f(b0 + h, b1).v - f(b0 - h, b1).v) / (2.0 * h);
+        let g1 = (f(b0, b1 + h).v - f(b0, b1 - h).v) / (2.0 * h);
+        let h01 = (f(b0 + h, b1 + h).v - f(b0 + h, b1 - h).v - f(b0 - h, b1 + h).v
+            + f(b0 - h, b1 - h).v)
+            / (4.0 * h * h);
+        let h00 = (f(b0 + h, b1).v - 2.0 * c.v + f(b0 - h, b1).v) / (h * h);
+        assert!(
+            (c.g[0] - g0).abs() < 1e-6 * (1.0 + g0.abs()),
+            "{} {}",
+            c.g[0],
+            g0
+        );
+        assert!((c.g[1] - g1).abs() < 1e-6 * (1.0 + g1.abs()));
+        assert!(
+            (c.h[1] - h01).abs() < 1e-3 * (1.0 + h01.abs()),
+            "{} {}",
+            c.h[1],
+            h01
+        );
+        assert!(
+            (c.h[0] - h00).abs() < 1e-3 * (1.0 + h00.abs()),
+            "{} {}",
+            c.h[0],
+            h00
+        );
+    }
+
+    /// The epigraph's minimiser tends to `max(g, 0)`.
+    #[test]
+    fn the_epigraph_minimiser_approaches_the_positive_part() {
+        for g in [-3.0, -1e-3, 0.0, 1e-3, 2.0] {
+            let (s, r) = clip_s(g, 2.0, 1e-9);
+            assert!((s - f64::max(g, 0.0)).abs() < 1e-6, "{g}: {s}");
+            assert!(r > 0.0 && s > 0.0 && (s - g - r).abs() < 1e-12);
+            // Stationary: w − μ/r − μ/s = 0.
+            assert!((2.0 - 1e-9 / r - 1e-9 / s).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn projection_keeps_psd_blocks_and_fixes_others() {
+        assert_eq!(psd([2.0, 1.0, 1.0]), [2.0, 1.0, 1.0]);
+        let p = psd([1.0, 2.0, 1.0]); // eigenvalues 3 and −1
+        assert!((p[0] - 1.5).abs() < 1e-12 && (p[1] - 1.5).abs() < 1e-12);
+        assert_eq!(psd([-1.0, 0.0, -2.0]), [0.0; 3]);
+    }
+}
