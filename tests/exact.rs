@@ -483,3 +483,96 @@ fn cli_energy_exact_and_trajectory_exact() {
     let out = cellc(&["energy", "examples/one-robot.cell", "--at", "1s"]);
     assert_eq!(out.status.code(), Some(2), "--at needs --exact");
 }
+
+/// `energy_method exact` in the cell and `--method` on the command line: the JSON says which
+/// method made the functions, its value at 1.1·T0 is Clarabel's optimum there, and a
+/// misspelled method is a positioned error with the choices.
+#[test]
+fn energy_method_from_the_cell_and_the_command_line() {
+    let text = std::fs::read_to_string("tests/cells/exact-paths.cell").expect("cell");
+    // The URDF is found relative to the file: keep the file next to the original.
+    let with = |word: &str| {
+        text.replace(
+            "    regeneration bus\n",
+            &format!("    regeneration bus\n    energy_method {word}\n"),
+        )
+    };
+    let good = std::path::Path::new("tests/cells/zz-method-exact.cell");
+    let bad = std::path::Path::new("tests/cells/zz-method-typo.cell");
+    std::fs::write(good, with("exact")).expect("write");
+    std::fs::write(bad, with("exakt")).expect("write");
+    let json = |args: &[&str]| {
+        let out = cellc(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("json")
+    };
+    let from_cell = json(&[
+        "energy",
+        good.to_str().expect("path"),
+        "--op",
+        "ur.back",
+        "--json",
+    ]);
+    let from_flag = json(&[
+        "energy",
+        "tests/cells/exact-paths.cell",
+        "--op",
+        "ur.back",
+        "--method",
+        "exact",
+        "--json",
+    ]);
+    let dp = json(&[
+        "energy",
+        "tests/cells/exact-paths.cell",
+        "--op",
+        "ur.back",
+        "--json",
+    ]);
+    let bad_out = cellc(&["check", bad.to_str().expect("path")]);
+    let _ = std::fs::remove_file(good);
+    let _ = std::fs::remove_file(bad);
+    assert_eq!(from_cell["method"], "exact");
+    assert_eq!(from_flag["method"], "exact");
+    assert_eq!(dp["method"], "dp");
+    assert_eq!(from_cell["operations"], from_flag["operations"]);
+    let curve = |doc: &serde_json::Value| {
+        let o = &doc["operations"][0];
+        let v = |k: &str| -> Vec<f64> {
+            o[k].as_array()
+                .expect(k)
+                .iter()
+                .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
+                .collect()
+        };
+        (o["t0"].as_f64().expect("t0"), v("durations"), v("dynamic"))
+    };
+    let (t0, ts, es) = curve(&from_flag);
+    let tf = 1.1 * t0;
+    let e = cellc::scaling::interp_at(&ts, &es, tf);
+    let cell = load("tests/cells/exact-paths.cell");
+    let s = OperationScaling::new(&cell, op(&cell, "ur.back"), cell.settings.dp).expect("op");
+    let opts = ExactOptions::default();
+    let x = ExactModel::new(&s, &opts)
+        .expect("model")
+        .solve(tf, &opts)
+        .expect("exact");
+    assert!(
+        e >= x.energy * (1.0 - 2e-4) && e <= x.energy * (1.0 + 1e-3),
+        "exact method {e} J against Clarabel's {} J",
+        x.energy
+    );
+    // The DP's default there is higher (bus, ur.back: +0.65 % at 1.1·T0).
+    let (_, ts, es) = curve(&dp);
+    assert!(cellc::scaling::interp_at(&ts, &es, tf) > e);
+    assert_eq!(bad_out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&bad_out.stderr);
+    assert!(
+        err.contains("zz-method-typo.cell:7:") && err.contains("exact"),
+        "{err}"
+    );
+}

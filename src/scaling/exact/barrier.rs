@@ -28,173 +28,11 @@
 //! - Reported energies are [`ExactModel::energy_of`] at the profile (the clipping exact, not
 //!   smoothed); the profile is strictly feasible, so no value is below the optimum.
 
+mod scalar;
+
 use super::{ExactError, ExactModel, Timing};
 use crate::model::Regeneration;
-
-/// A value with its gradient and Hessian in two variables (forward-mode, second order): the
-/// β of a segment's two ends.
-#[derive(Debug, Clone, Copy, Default)]
-struct D2 {
-    v: f64,
-    g: [f64; 2],
-    /// ∂², ∂ first ∂ second, ∂² second.
-    h: [f64; 3],
-}
-
-impl D2 {
-    fn lin(v: f64, g0: f64, g1: f64) -> D2 {
-        D2 {
-            v,
-            g: [g0, g1],
-            h: [0.0; 3],
-        }
-    }
-    /// `self + k·o`.
-    fn axpy(self, k: f64, o: D2) -> D2 {
-        D2 {
-            v: self.v + k * o.v,
-            g: [self.g[0] + k * o.g[0], self.g[1] + k * o.g[1]],
-            h: [
-                self.h[0] + k * o.h[0],
-                self.h[1] + k * o.h[1],
-                self.h[2] + k * o.h[2],
-            ],
-        }
-    }
-    fn scale(self, k: f64) -> D2 {
-        D2::default().axpy(k, self)
-    }
-    fn plus(self, c: f64) -> D2 {
-        D2 {
-            v: self.v + c,
-            ..self
-        }
-    }
-    fn mul(self, o: D2) -> D2 {
-        let (a, b) = (self, o);
-        D2 {
-            v: a.v * b.v,
-            g: [a.g[0] * b.v + b.g[0] * a.v, a.g[1] * b.v + b.g[1] * a.v],
-            h: [
-                a.h[0] * b.v + b.h[0] * a.v + 2.0 * a.g[0] * b.g[0],
-                a.h[1] * b.v + b.h[1] * a.v + a.g[0] * b.g[1] + a.g[1] * b.g[0],
-                a.h[2] * b.v + b.h[2] * a.v + 2.0 * a.g[1] * b.g[1],
-            ],
-        }
-    }
-    /// `f(self)` from `f`, `f'` and `f''` at `self.v`.
-    fn chain(self, f: f64, f1: f64, f2: f64) -> D2 {
-        let g = self.g;
-        D2 {
-            v: f,
-            g: [f1 * g[0], f1 * g[1]],
-            h: [
-                f1 * self.h[0] + f2 * g[0] * g[0],
-                f1 * self.h[1] + f2 * g[0] * g[1],
-                f1 * self.h[2] + f2 * g[1] * g[1],
-            ],
-        }
-    }
-    fn sqrt(self) -> D2 {
-        let s = self.v.sqrt();
-        self.chain(s, 0.5 / s, -0.25 / (s * self.v))
-    }
-    fn recip(self) -> D2 {
-        let r = 1.0 / self.v;
-        self.chain(r, -r * r, 2.0 * r * r * r)
-    }
-}
-
-/// The minimiser of `w s − μ log(s − g) − μ log s` (the barrier epigraph of `w·max(g, 0)`):
-/// `w s² − (w g + 2μ) s + μ g = 0`, written without cancellation on either side of 0. Returns
-/// `s` and `s − g`.
-fn clip_s(g: f64, w: f64, mu: f64) -> (f64, f64) {
-    let wg = w * g;
-    let r = (wg * wg + 4.0 * mu * mu).sqrt();
-    if g >= 0.0 {
-        let small = 4.0 * mu * mu / (r + wg);
-        (
-            (wg + 2.0 * mu + r) / (2.0 * w),
-            (2.0 * mu + small) / (2.0 * w),
-        )
-    } else {
-        let s = (2.0 * mu + 4.0 * mu * mu / (r - wg)) / (2.0 * w);
-        (s, s - g)
-    }
-}
-
-/// The 2×2 block `[h0 h1; h1 h2]` projected onto the positive semidefinite cone.
-fn psd(h: [f64; 3]) -> [f64; 3] {
-    if h[0] >= 0.0 && h[2] >= 0.0 && h[0] * h[2] >= h[1] * h[1] {
-        return h;
-    }
-    let m = 0.5 * (h[0] + h[2]);
-    let r = (0.25 * (h[0] - h[2]).powi(2) + h[1] * h[1]).sqrt();
-    let top = m + r;
-    if top <= 0.0 {
-        return [0.0; 3];
-    }
-    // Eigenvector of the larger eigenvalue.
-    let (x, y) = if h[1].abs() > 1e-300 {
-        (h[1], top - h[0])
-    } else if h[0] >= h[2] {
-        (1.0, 0.0)
-    } else {
-        (0.0, 1.0)
-    };
-    let n = x * x + y * y;
-    [top * x * x / n, top * x * y / n, top * y * y / n]
-}
-
-/// Gradient and tridiagonal Hessian of a sum of two-point terms.
-#[derive(Debug, Clone, Default)]
-struct Band {
-    f: f64,
-    g: Vec<f64>,
-    diag: Vec<f64>,
-    off: Vec<f64>,
-}
-
-impl Band {
-    fn reset(&mut self, n: usize) {
-        self.f = 0.0;
-        for v in [&mut self.g, &mut self.diag] {
-            v.clear();
-            v.resize(n, 0.0);
-        }
-        self.off.clear();
-        self.off.resize(n.saturating_sub(1), 0.0);
-    }
-
-    /// Adds term `t` over points `(i, i + 1)`, its Hessian made positive semidefinite.
-    #[inline]
-    fn add(&mut self, i: usize, t: D2) {
-        self.f += t.v;
-        self.g[i] += t.g[0];
-        self.g[i + 1] += t.g[1];
-        let h = psd(t.h);
-        self.diag[i] += h[0];
-        self.off[i] += h[1];
-        self.diag[i + 1] += h[2];
-    }
-
-    /// Adds `min_s {w s − μ log(s − g) − μ log s}`, the barrier epigraph of `w·max(g, 0)` with
-    /// s at its minimiser ([`clip_s`]), over points `(i, i + 1)`. By the envelope theorem its
-    /// gradient is `(μ/r) ∇g` (r = s − g) and its Hessian `μ/(r² + s²) ∇g ∇gᵀ + (μ/r) ∇²g`
-    /// (∇²g projected).
-    fn epigraph(&mut self, i: usize, g: D2, w: f64, mu: f64) {
-        let (s, r) = clip_s(g.v, w, mu);
-        self.f += w * s - mu * r.ln() - mu * s.ln();
-        let k1 = mu / r;
-        self.g[i] += k1 * g.g[0];
-        self.g[i + 1] += k1 * g.g[1];
-        let kap = mu / (r * r + s * s);
-        let h = psd(g.h);
-        self.diag[i] += kap * g.g[0] * g.g[0] + k1 * h[0];
-        self.off[i] += kap * g.g[0] * g.g[1] + k1 * h[1];
-        self.diag[i + 1] += kap * g.g[1] * g.g[1] + k1 * h[2];
-    }
-}
+use scalar::{Band, Num, Sink, Value};
 
 /// What the barrier problem minimises besides the energy.
 #[derive(Debug, Clone, Copy)]
@@ -242,7 +80,7 @@ impl Default for CurveOptions {
     fn default() -> Self {
         CurveOptions {
             stretch: 5.0,
-            tolerance: 5e-4,
+            tolerance: 1e-3,
         }
     }
 }
@@ -253,10 +91,10 @@ pub struct Barrier<'m> {
     /// Energy scale for tolerances, J.
     scale: f64,
     cur: Band,
-    trial: Band,
-    /// Duration and its gradient and Hessian at `cur` / `trial`.
+    /// Duration and its gradient and Hessian at `cur`.
     t_cur: Band,
-    t_trial: Band,
+    /// Limit rows in the objective (index `2·(end row · dof + joint) + kind`).
+    active: Vec<bool>,
     step: Vec<f64>,
     ldl: (Vec<f64>, Vec<f64>),
     /// Newton steps taken.
@@ -269,9 +107,9 @@ pub struct Barrier<'m> {
 /// clipped modes (each final centring costs more; 1e-8 is within 0.003 % of Clarabel's optimum
 /// on the test paths, 1e-9 within 0.0015 % at 1.5 times the Newton steps).
 const MU_FINAL: f64 = 1e-9;
-const MU_FINAL_CLIPPED: f64 = 1e-8;
+const MU_FINAL_CLIPPED: f64 = 1e-7;
 /// Where the points of clipped modes are centred first, and the factor between centrings.
-const MU_CLIPPED: f64 = 1e-6;
+const MU_CLIPPED: f64 = 1e-5;
 const MU_STEP: f64 = 0.1;
 /// First centring of a sweep.
 const MU_START: f64 = 1e-5;
@@ -291,9 +129,8 @@ impl<'m> Barrier<'m> {
                 1.0
             },
             cur: Band::default(),
-            trial: Band::default(),
             t_cur: Band::default(),
-            t_trial: Band::default(),
+            active: Vec::new(),
             step: Vec::new(),
             ldl: (Vec::new(), Vec::new()),
             newton_steps: 0,
@@ -310,8 +147,8 @@ impl<'m> Barrier<'m> {
     }
 
     /// The barrier objective at `beta` into `out` (its duration into `dur`); false where
-    /// `beta` is not strictly feasible.
-    fn eval(&self, beta: &[f64], w: Weights, out: &mut Band, dur: &mut Band) -> bool {
+    /// `beta` is not strictly feasible. Limit rows outside `self.active` are only checked.
+    fn eval<N: Num, S: Sink<N>>(&self, beta: &[f64], w: Weights, out: &mut S, dur: &mut S) -> bool {
         let m = self.m;
         let n = m.tau.len();
         out.reset(n);
@@ -324,61 +161,55 @@ impl<'m> Barrier<'m> {
             let p2 = b * (ub - b);
             let d1 = -w.mu * (ub - 2.0 * b) / p2;
             let d2 = w.mu * (1.0 / (b * b) + 1.0 / ((ub - b) * (ub - b)));
-            let t = D2::lin(b, 1.0, 0.0).chain(-w.mu * p2.ln(), d1, d2);
+            let t = N::lin(b, 1.0, 0.0).chain(-w.mu * p2.ln(), d1, d2);
             // A one-point term: on (p, p + 1), or (p − 1, p) at the last point.
             if p + 1 < n {
                 out.add(p, t);
             } else {
-                out.add(
-                    p - 1,
-                    D2 {
-                        v: t.v,
-                        g: [0.0, t.g[0]],
-                        h: [0.0, 0.0, t.h[0]],
-                    },
-                );
+                out.add(p - 1, t.second());
             }
         }
         for i in 0..n - 1 {
             let (b0, b1) = (beta[i], beta[i + 1]);
             let d = m.tau[i + 1] - m.tau[i];
-            let r = D2::lin(b0, 1.0, 0.0)
+            let r = N::lin(b0, 1.0, 0.0)
                 .sqrt()
-                .axpy(1.0, D2::lin(b1, 0.0, 1.0).sqrt());
+                .axpy(1.0, N::lin(b1, 0.0, 1.0).sqrt());
             dur.add(i, r.recip().scale(2.0 * d)); // eq. (13)
-            let u = D2::lin((b1 - b0) / (2.0 * d), -0.5 / d, 0.5 / d);
+            let u = N::lin((b1 - b0) / (2.0 * d), -0.5 / d, 0.5 / d);
             if !self.segment_energy(i, (b0, b1), u, w.mu, out)
                 || !self.segment_limits(i, (b0, b1), u, w.mu, out)
             {
                 return false;
             }
         }
-        self.add_duration(w, out, dur)
+        out.add_scaled(w.lambda, dur);
+        true
     }
 
     /// The energy terms of segment `i`'s quadrature nodes.
-    fn segment_energy(
+    fn segment_energy<N: Num, S: Sink<N>>(
         &self,
         i: usize,
         (b0, b1): (f64, f64),
-        u: D2,
+        u: N,
         mu: f64,
-        out: &mut Band,
+        out: &mut S,
     ) -> bool {
         let m = self.m;
         let k = m.nodes.len() / (m.tau.len() - 1);
-        let mut full = D2::default();
+        let mut full = N::zero();
         for q in i * k..(i + 1) * k {
             let node = m.nodes[q];
             let x = node.x;
-            let bq = D2::lin((1.0 - x) * b0 + x * b1, 1.0 - x, x);
-            if bq.v <= 0.0 {
+            let bq = N::lin((1.0 - x) * b0 + x * b1, 1.0 - x, x);
+            if bq.val() <= 0.0 {
                 return false;
             }
             let nu = bq.sqrt();
             let inv = nu.recip();
             let rows = &m.node_rows[q * m.dof..(q + 1) * m.dof];
-            let mut sum = D2::default();
+            let mut sum = N::zero();
             for (r, dr) in rows.iter().zip(&m.drives) {
                 // eq. (5), then P/ν of eq. (7): k T²/ν + e q0' T
                 let t = u.scale(r.a).axpy(r.b, bq).axpy(r.c, nu).plus(r.d);
@@ -400,39 +231,50 @@ impl<'m> Barrier<'m> {
         true
     }
 
-    /// The barriers of the acceleration and torque rows at both ends of segment `i`.
-    fn segment_limits(
+    /// The barriers of the acceleration and torque rows at both ends of segment `i` that are
+    /// in `self.active` (all when it is empty); the others are only checked.
+    fn segment_limits<N: Num, S: Sink<N>>(
         &self,
         i: usize,
         (b0, b1): (f64, f64),
-        u: D2,
+        u: N,
         mu: f64,
-        out: &mut Band,
+        out: &mut S,
     ) -> bool {
         let m = self.m;
-        let mut total = D2::default();
+        let mut total = N::zero();
         for end in 0..2 {
             let bt = if end == 0 {
-                D2::lin(b0, 1.0, 0.0)
+                N::lin(b0, 1.0, 0.0)
             } else {
-                D2::lin(b1, 0.0, 1.0)
+                N::lin(b1, 0.0, 1.0)
             };
-            let nu = bt.sqrt();
-            let rows = &m.end_rows[(2 * i + end) * m.dof..(2 * i + end + 1) * m.dof];
-            for (r, bd) in rows.iter().zip(&m.bounds) {
-                let acc = u.scale(r.dq).axpy(r.ddq, bt); // eq. (4)
-                let tq = u.scale(r.a).axpy(r.b, bt).axpy(r.c, nu).plus(r.d); // eq. (5)
-                for (v, lim) in [(acc, bd.acceleration), (tq, bd.torque)] {
+            let first = (2 * i + end) * m.dof;
+            let rows = &m.end_rows[first..first + m.dof];
+            for (j, (r, bd)) in rows.iter().zip(&m.bounds).enumerate() {
+                for (kind, lim) in [(0, bd.acceleration), (1, bd.torque)] {
                     if !lim.is_finite() {
                         continue;
                     }
+                    if !self.active.is_empty() && !self.active[2 * (first + j) + kind] {
+                        if row_use(r, kind, u.val(), bt.val()) >= lim {
+                            return false;
+                        }
+                        continue;
+                    }
+                    let v = if kind == 0 {
+                        u.scale(r.dq).axpy(r.ddq, bt) // eq. (4)
+                    } else {
+                        u.scale(r.a).axpy(r.b, bt).axpy(r.c, bt.sqrt()).plus(r.d) // eq. (5)
+                    };
                     // −μ log(L − v) − μ log(L + v) = −μ log(L² − v²)
-                    let gap = lim * lim - v.v * v.v;
-                    if !(gap > 0.0 && v.v.abs() < lim) {
+                    let vv = v.val();
+                    let gap = lim * lim - vv * vv;
+                    if !(gap > 0.0 && vv.abs() < lim) {
                         return false;
                     }
-                    let d1 = 2.0 * mu * v.v / gap;
-                    let d2 = 2.0 * mu * (lim * lim + v.v * v.v) / (gap * gap);
+                    let d1 = 2.0 * mu * vv / gap;
+                    let d2 = 2.0 * mu * (lim * lim + vv * vv) / (gap * gap);
                     total = total.axpy(1.0, v.chain(-mu * gap.ln(), d1, d2));
                 }
             }
@@ -441,20 +283,42 @@ impl<'m> Barrier<'m> {
         true
     }
 
-    /// Adds `λ T` (its Hessian only for λ ≥ 0, where it is convex).
-    fn add_duration(&self, w: Weights, out: &mut Band, dur: &Band) -> bool {
-        out.f += w.lambda * dur.f;
-        let k = w.lambda.max(0.0);
-        for (o, g) in out.g.iter_mut().zip(&dur.g) {
-            *o += w.lambda * g;
+    /// Marks the limit rows that `beta` uses beyond `share` of their limit active; true if
+    /// any row was added.
+    fn activate(&mut self, beta: &[f64], share: f64) -> bool {
+        let m = self.m;
+        let all = 4 * (m.tau.len() - 1) * m.dof;
+        let fresh = self.active.len() != all;
+        if fresh {
+            self.active.clear();
+            self.active.resize(all, false);
         }
-        for (o, h) in out.diag.iter_mut().zip(&dur.diag) {
-            *o += k * h;
+        let mut added = false;
+        for i in 0..m.tau.len() - 1 {
+            let d = m.tau[i + 1] - m.tau[i];
+            let u = (beta[i + 1] - beta[i]) / (2.0 * d);
+            for end in 0..2 {
+                let first = (2 * i + end) * m.dof;
+                let bt = beta[i + end];
+                for (j, (r, bd)) in m.end_rows[first..first + m.dof]
+                    .iter()
+                    .zip(&m.bounds)
+                    .enumerate()
+                {
+                    for (kind, lim) in [(0, bd.acceleration), (1, bd.torque)] {
+                        let k = 2 * (first + j) + kind;
+                        if lim.is_finite()
+                            && !self.active[k]
+                            && row_use(r, kind, u, bt) > share * lim
+                        {
+                            self.active[k] = true;
+                            added = true;
+                        }
+                    }
+                }
+            }
         }
-        for (o, h) in out.off.iter_mut().zip(&dur.off) {
-            *o += k * h;
-        }
-        true
+        added
     }
 
     /// The Newton step of `cur` into `self.step` and its decrement, or `None` if the band is
@@ -507,20 +371,34 @@ impl<'m> Barrier<'m> {
     }
 
     /// Newton's method with backtracking from `beta` (strictly feasible) at weights `w`, to a
-    /// decrement of `tol` J.
+    /// decrement of `tol` J. Limit rows enter the objective once the iterate uses 30 % of
+    /// them (the others' barriers are flat there, and are only checked); the centre is found
+    /// again when one passes 60 %.
     fn center(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
-        let mut cur = std::mem::take(&mut self.cur);
-        let mut t_cur = std::mem::take(&mut self.t_cur);
-        let ok = self.eval(beta, w, &mut cur, &mut t_cur);
-        self.cur = cur;
-        self.t_cur = t_cur;
-        if !ok {
-            return Err(ExactError::Solver {
-                status: "barrier start not strictly feasible".into(),
-            });
+        self.activate(beta, 0.3);
+        for _ in 0..4 {
+            self.newton(beta, w, tol)?;
+            if !self.activate(beta, 0.6) {
+                break;
+            }
         }
-        let mut trial_beta = beta.to_vec();
+        Ok(())
+    }
+
+    /// The Newton iterations of [`center`](Self::center) with the rows active now.
+    fn newton(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
+        let (mut trial_beta, mut val, mut dur) = (beta.to_vec(), Value(0.0), Value(0.0));
         for _ in 0..MAX_NEWTON {
+            let mut cur = std::mem::take(&mut self.cur);
+            let mut t_cur = std::mem::take(&mut self.t_cur);
+            let ok = self.eval(beta, w, &mut cur, &mut t_cur);
+            self.cur = cur;
+            self.t_cur = t_cur;
+            if !ok {
+                return Err(ExactError::Solver {
+                    status: "barrier iterate not strictly feasible".into(),
+                });
+            }
             let Some(dec) = self.newton_step() else {
                 return Err(ExactError::Solver {
                     status: "barrier Newton system not positive definite".into(),
@@ -535,16 +413,9 @@ impl<'m> Barrier<'m> {
                 for ((t, b), s) in trial_beta.iter_mut().zip(beta.iter()).zip(&self.step) {
                     *t = b + alpha * s;
                 }
-                let mut trial = std::mem::take(&mut self.trial);
-                let mut t_trial = std::mem::take(&mut self.t_trial);
-                let ok = self.eval(&trial_beta, w, &mut trial, &mut t_trial);
-                let better = ok && trial.f <= self.cur.f - 1e-4 * alpha * dec;
-                self.trial = trial;
-                self.t_trial = t_trial;
-                if better {
+                let ok = self.eval(&trial_beta, w, &mut val, &mut dur);
+                if ok && val.0 <= self.cur.f - 1e-4 * alpha * dec {
                     beta.copy_from_slice(&trial_beta);
-                    std::mem::swap(&mut self.cur, &mut self.trial);
-                    std::mem::swap(&mut self.t_cur, &mut self.t_trial);
                     break;
                 }
                 alpha *= 0.5;
@@ -613,7 +484,7 @@ impl<'m> Barrier<'m> {
             mu: 1.0,
             lambda: 0.0,
         };
-        let (mut a, mut b) = (Band::default(), Band::default());
+        let (mut a, mut b) = (Value(0.0), Value(0.0));
         [0.98, 0.9, 0.75, 0.5, 0.3, 0.15, 0.05, 0.01]
             .into_iter()
             .map(|c| self.m.ub.iter().map(|u| c * u).collect::<Vec<f64>>())
@@ -774,6 +645,15 @@ impl<'m> Barrier<'m> {
     }
 }
 
+/// |acceleration| (`kind` 0, eq. 4) or |torque| (1, eq. 5) of end row `r` at (u, β).
+fn row_use(r: &super::JointRow, kind: usize, u: f64, beta: f64) -> f64 {
+    if kind == 0 {
+        (r.dq * u + r.ddq * beta).abs()
+    } else {
+        (r.a * u + r.b * beta + r.c * beta.max(0.0).sqrt() + r.d).abs()
+    }
+}
+
 /// `x ← L⁻ᵀ D⁻¹ L⁻¹ x` for the factors of [`Barrier::factor`].
 fn solve_ldl((d, l): &(Vec<f64>, Vec<f64>), x: &mut [f64]) {
     let n = x.len();
@@ -785,71 +665,5 @@ fn solve_ldl((d, l): &(Vec<f64>, Vec<f64>), x: &mut [f64]) {
     }
     for i in (0..n - 1).rev() {
         x[i] -= l[i] * x[i + 1];
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Finite differences of a D2 expression against its derivatives.
-    #[test]
-    fn second_order_derivatives_match_finite_differences() {
-        let f = |b0: f64, b1: f64| {
-            let x = D2::lin(b0, 1.0, 0.0);
-            let y = D2::lin(b1, 0.0, 1.0);
-            let bq = x.scale(0.3).axpy(0.7, y);
-            let nu = bq.sqrt();
-            let t = x.scale(-2.0).axpy(1.5, y).axpy(0.4, nu).plus(0.2);
-            let e = t.mul(t).mul(nu.recip()).scale(0.7).axpy(-0.3, t);
-            e.axpy(1.0, bq.recip().scale(0.1))
-        };
-        let (b0, b1, h) = (0.6, 0.4, 1e-5);
-        let c = f(b0, b1);
-        let g0 = (f(b0 + h, b1).v - f(b0 - h, b1).v) / (2.0 * h);
-        let g1 = (f(b0, b1 + h).v - f(b0, b1 - h).v) / (2.0 * h);
-        let h01 = (f(b0 + h, b1 + h).v - f(b0 + h, b1 - h).v - f(b0 - h, b1 + h).v
-            + f(b0 - h, b1 - h).v)
-            / (4.0 * h * h);
-        let h00 = (f(b0 + h, b1).v - 2.0 * c.v + f(b0 - h, b1).v) / (h * h);
-        assert!(
-            (c.g[0] - g0).abs() < 1e-6 * (1.0 + g0.abs()),
-            "{} {}",
-            c.g[0],
-            g0
-        );
-        assert!((c.g[1] - g1).abs() < 1e-6 * (1.0 + g1.abs()));
-        assert!(
-            (c.h[1] - h01).abs() < 1e-3 * (1.0 + h01.abs()),
-            "{} {}",
-            c.h[1],
-            h01
-        );
-        assert!(
-            (c.h[0] - h00).abs() < 1e-3 * (1.0 + h00.abs()),
-            "{} {}",
-            c.h[0],
-            h00
-        );
-    }
-
-    /// The epigraph's minimiser tends to `max(g, 0)`.
-    #[test]
-    fn the_epigraph_minimiser_approaches_the_positive_part() {
-        for g in [-3.0, -1e-3, 0.0, 1e-3, 2.0] {
-            let (s, r) = clip_s(g, 2.0, 1e-9);
-            assert!((s - f64::max(g, 0.0)).abs() < 1e-6, "{g}: {s}");
-            assert!(r > 0.0 && s > 0.0 && (s - g - r).abs() < 1e-12);
-            // Stationary: w − μ/r − μ/s = 0.
-            assert!((2.0 - 1e-9 / r - 1e-9 / s).abs() < 1e-6);
-        }
-    }
-
-    #[test]
-    fn projection_keeps_psd_blocks_and_fixes_others() {
-        assert_eq!(psd([2.0, 1.0, 1.0]), [2.0, 1.0, 1.0]);
-        let p = psd([1.0, 2.0, 1.0]); // eigenvalues 3 and −1
-        assert!((p[0] - 1.5).abs() < 1e-12 && (p[1] - 1.5).abs() < 1e-12);
-        assert_eq!(psd([-1.0, 0.0, -2.0]), [0.0; 3]);
     }
 }
