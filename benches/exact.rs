@@ -3,7 +3,8 @@
 //! - `energy/case_study`: every motion's energy functions of `examples/pumas-with-process-steps.cell`
 //!   (`scaling::cell_energy`, rayon over the machine's cores), what `cellc energy` computes;
 //!   `energy/four_robot_cell` the same for the paper's case study, `examples/four-robot-cell.cell`
-//!   (40 motions). Wall clock: the target (≤ 1 s) is for the command on 2 cores.
+//!   (40 motions); `energy/case_study_exact` the case study with `energy_method exact`. Wall
+//!   clock: the target (≤ 1 s) is for the command on 2 cores.
 //! - `exact/…`: one exact solve (`ExactModel::solve`) of `puma.carry` of `examples/one-robot.cell`
 //!   at 1.1 and 2 T0 for each regeneration model, model built outside the timing (CPU time of
 //!   the thread: the solver is single-threaded), and `exact/model`, building the model.
@@ -14,7 +15,7 @@ mod common;
 
 use std::hint::black_box;
 
-use cellc::model::Regeneration;
+use cellc::model::{EnergyMethod, Regeneration};
 use cellc::scaling::exact::{ExactModel, ExactOptions};
 use cellc::scaling::{self, OperationScaling};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -27,11 +28,25 @@ fn cell(name: &str) -> cellc::model::Cell {
 fn case_study(c: &mut Criterion) {
     let mut g = c.benchmark_group("energy");
     g.sample_size(10);
-    for (name, file) in [
-        ("case_study", "examples/pumas-with-process-steps.cell"),
-        ("four_robot_cell", "examples/four-robot-cell.cell"),
+    for (name, file, method) in [
+        (
+            "case_study",
+            "examples/pumas-with-process-steps.cell",
+            EnergyMethod::Dp,
+        ),
+        (
+            "four_robot_cell",
+            "examples/four-robot-cell.cell",
+            EnergyMethod::Dp,
+        ),
+        (
+            "case_study_exact",
+            "examples/pumas-with-process-steps.cell",
+            EnergyMethod::Exact,
+        ),
     ] {
-        let cell = cell(file);
+        let mut cell = cell(file);
+        cell.settings.energy_method = method;
         g.bench_function(name, |b| {
             b.iter(|| black_box(scaling::cell_energy(&cell, &|| {}).expect("energy")))
         });

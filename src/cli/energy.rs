@@ -287,10 +287,17 @@ pub fn run(args: &Args) -> CmdResult {
     } else if args.csv {
         out::print(&to_csv(&curves))?;
     } else {
-        out::println(&format!(
-            "DP grid: N_tau = {}, N_nu = {}, N_t = {}, stretch = {}, refine = {}",
-            grid.n_tau, grid.n_nu, grid.n_t, grid.stretch, grid.refine
-        ))?;
+        let head = match cell.settings.energy_method {
+            EnergyMethod::Dp => format!(
+                "DP grid: N_tau = {}, N_nu = {}, N_t = {}, stretch = {}, refine = {}",
+                grid.n_tau, grid.n_nu, grid.n_t, grid.stretch, grid.refine
+            ),
+            EnergyMethod::Exact => format!(
+                "exact method: points of the convex formulation (barrier method), stretch = {}",
+                grid.stretch
+            ),
+        };
+        out::println(&head)?;
         for (name, c) in &curves {
             out::print(&table(name, c))?;
         }

@@ -1,32 +1,37 @@
-//! The exact problem of [`ExactModel`] solved fast, by a primal log-barrier Newton method on its
-//! chain structure: the default energy functions.
+//! The exact problem of [`ExactModel`] solved by a primal log-barrier Newton method on its
+//! chain structure: the energy functions of `energy_method exact`.
 //!
 //! Every term of the problem — a quadrature node's energy, a segment's time, a limit row at a
 //! segment's end, the bounds of one β — depends on the β of at most two neighbouring grid
-//! points, so the Newton system is tridiagonal, plus one rank-one term for a duration limit
-//! (Sherman–Morrison), and a Newton step costs O(segments). Clarabel ([`ExactModel::solve`])
-//! factors the same problem as a general sparse cone program and adds the limit rows lazily:
-//! 0.6–1.4 s per duration against a few milliseconds here. No Rust crate offers a banded barrier
-//! method, hence this module; Clarabel stays the independent check (`tests/exact.rs`).
+//! points, so the Newton system is tridiagonal and a Newton step costs O(segments).
+//! Clarabel ([`ExactModel::solve`]) solves the same problem as a general sparse cone program
+//! with lazily added limit rows, 0.6–1.4 s per duration; here a whole energy function (40–90
+//! exact points) costs 0.1–1 s. No Rust crate offers a banded barrier method, hence this
+//! module; Clarabel stays its independent check (`tests/exact.rs`).
 //!
 //! - Barrier problem (design.md, "the convex view"; Boyd & Vandenberghe ch. 11): minimise
-//!   `E_μ(β) + λ T(β) − μ Σ log(slack)` over the β at the grid points, the slacks those of
-//!   `0 ≤ β ≤ β_max`, of every acceleration and torque row at both ends of every segment (eq.
-//!   4–5, with the segment's u), and of `T(β) ≤ t_f` when a duration limit is given. `full`
-//!   sums the node energies; `bus` and `none` clip them at zero per node (per joint and node),
-//!   each `max(g, 0)` smoothed by its own barrier epigraph `min_s {w s − μ log(s − g) − μ log s}`,
-//!   which has a closed form.
-//! - Energy function (Everett): for λ ≥ 0 the minimiser of `E + λ T` is the least-energy
-//!   profile at its own duration T(λ), and −λ is dE/dT there. Sweeping λ down from large values
-//!   to 0 gives exact points of E*(t_f) from T0 to T* (where the duration stops binding),
-//!   refined until the chord between neighbours is within [`CurveOptions::tolerance`] of their
-//!   tangents (a certified distance to the convex curve).
+//!   `E_μ(β) + λ T(β) − μ Σ log(slack)` over β at the grid points; the slacks are those of
+//!   `0 ≤ β ≤ β_max` and of the acceleration and torque rows at both ends of every segment
+//!   (eq. 4–5 with the segment's u; a row enters the objective once an iterate uses 30 % of
+//!   it, and is only checked before: its barrier is flat there). `full` sums the node
+//!   energies; `bus` and `none` clip them at zero per node (per joint and node), each
+//!   `max(g, 0)` replaced by its barrier epigraph `min_s {w s − μ log(s − g) − μ log s}`, whose
+//!   minimiser has a closed form ([`scalar::clip_s`]).
+//! - Energy function (Everett's theorem): for λ ≥ 0 the minimiser of `E + λ T` is the
+//!   least-energy profile of its own duration T(λ), and −λ is dE/dT there. Sweeping λ down from
+//!   large values to 0 gives exact points of E*(t_f) from T0 to T* (where slowing down stops
+//!   saving energy), refined until the chord between neighbours is within
+//!   [`CurveOptions::tolerance`] of their tangents (the convex curve lies in between). The
+//!   optimum at one duration is the point whose λ gives that duration (regula falsi in log λ).
+//! - Clipped energies have kinks smoothed over μ: each of their points is centred at μ = 1e-5
+//!   (relative to the energy) from its neighbour's centre there, then at 1e-6 and 1e-7;
+//!   `full` goes straight to 1e-9. Newton steps use [`scalar::D2`] (value, gradient and
+//!   Hessian in a segment's two β), the line search plain values, through one code path.
 //! - Viscous friction makes a node's energy non-convex in β: each term's 2×2 Hessian is
 //!   projected onto the positive semidefinite cone, so the Newton direction still descends, and
-//!   the method converges to a local optimum (the Clarabel solver's majorise–minimise does the
-//!   same); the reported energy is the true energy of the profile found.
+//!   the method converges to a local optimum (as the Clarabel solver's majorise–minimise does).
 //! - Reported energies are [`ExactModel::energy_of`] at the profile (the clipping exact, not
-//!   smoothed); the profile is strictly feasible, so no value is below the optimum.
+//!   smoothed); every profile is strictly feasible, so no value is below the optimum.
 
 mod scalar;
 
@@ -104,17 +109,19 @@ pub struct Barrier<'m> {
 }
 
 /// Final barrier parameter, relative to the energy scale: `full` (smooth, cheap) and the
-/// clipped modes (each final centring costs more; 1e-8 is within 0.003 % of Clarabel's optimum
-/// on the test paths, 1e-9 within 0.0015 % at 1.5 times the Newton steps).
+/// clipped modes, whose centrings cost more (measured on the test paths against Clarabel's
+/// optimum: 1e-9 within 0.0015 %, 1e-8 within 0.003 %, 1e-7 within 0.01 % at half the Newton
+/// steps of 1e-9).
 const MU_FINAL: f64 = 1e-9;
 const MU_FINAL_CLIPPED: f64 = 1e-7;
 /// Where the points of clipped modes are centred first, and the factor between centrings.
 const MU_CLIPPED: f64 = 1e-5;
 const MU_STEP: f64 = 0.1;
-/// First centring of a sweep.
+/// First centring of a sweep (from β = c·β_max).
 const MU_START: f64 = 1e-5;
 /// λ between the sweep's first points.
 const LAMBDA_STEP: f64 = 0.35;
+/// Newton steps per centring at most.
 const MAX_NEWTON: usize = 200;
 
 impl<'m> Barrier<'m> {
