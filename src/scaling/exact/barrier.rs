@@ -23,9 +23,10 @@
 //!   saving energy), refined until the chord between neighbours is within
 //!   [`CurveOptions::tolerance`] of their tangents (the convex curve lies in between). The
 //!   optimum at one duration is the point whose λ gives that duration (regula falsi in log λ).
-//! - Clipped energies have kinks smoothed over μ: each of their points is centred at μ = 1e-5
-//!   (relative to the energy) from its neighbour's centre there, then at 1e-6 and 1e-7;
-//!   `full` goes straight to 1e-9. Newton steps use [`scalar::D2`] (value, gradient and
+//! - Each point starts from its neighbour's centre moved along the tangent dβ/d ln λ (one more
+//!   solve with the last factorisation). Clipped energies have kinks smoothed over μ: their
+//!   points are centred at μ = 1e-6 (relative to the energy) first, then at 1e-7; `full` goes
+//!   straight to 1e-9. Newton steps use [`scalar::D2`] (value, gradient and
 //!   Hessian in a segment's two β), the line search plain values, through one code path.
 //! - Viscous friction makes a node's energy non-convex in β: each term's 2×2 Hessian is
 //!   projected onto the positive semidefinite cone, so the Newton direction still descends, and
@@ -62,6 +63,8 @@ pub struct CurvePoint {
     /// The same point's centre at the larger barrier parameter of clipped energies (where the
     /// next point starts).
     smooth: Vec<f64>,
+    /// d smooth / d ln λ there (empty where unknown): the next point's predictor.
+    tangent: Vec<f64>,
 }
 
 impl CurvePoint {
@@ -115,7 +118,7 @@ pub struct Barrier<'m> {
 const MU_FINAL: f64 = 1e-9;
 const MU_FINAL_CLIPPED: f64 = 1e-7;
 /// Where the points of clipped modes are centred first, and the factor between centrings.
-const MU_CLIPPED: f64 = 1e-5;
+const MU_CLIPPED: f64 = 1e-6;
 const MU_STEP: f64 = 0.1;
 /// First centring of a sweep (from β = c·β_max).
 const MU_START: f64 = 1e-5;
@@ -445,7 +448,7 @@ impl<'m> Barrier<'m> {
                 lambda,
             };
             let last = mu <= self.mu_final() * 1.0001;
-            let tol = if last { 1e-10 } else { 1e-2 * mu } * self.scale;
+            let tol = if last { 1e-8 } else { 1e-2 * mu } * self.scale;
             self.center(beta, w, tol)?;
             if last {
                 return Ok(());
@@ -460,29 +463,67 @@ impl<'m> Barrier<'m> {
     /// took 40–90 damped steps), then μ is lowered to the final value.
     fn point_at(&mut self, from: &[f64], lambda: f64) -> Result<CurvePoint, ExactError> {
         let mut beta = from.to_vec();
-        let smooth = match self.m.regen {
-            Regeneration::Full => None,
+        let (smooth, tangent) = match self.m.regen {
+            Regeneration::Full => {
+                self.solve_at(&mut beta, lambda, self.mu_final())?;
+                (beta.clone(), self.tangent(lambda))
+            }
             _ => {
                 let w = Weights {
                     mu: MU_CLIPPED * self.scale,
                     lambda,
                 };
                 self.center(&mut beta, w, 1e-2 * MU_CLIPPED * self.scale)?;
-                Some(beta.clone())
+                let out = (beta.clone(), self.tangent(lambda));
+                self.solve_at(&mut beta, lambda, MU_CLIPPED * MU_STEP)?;
+                out
             }
         };
-        let mu0 = match smooth {
-            Some(_) => MU_CLIPPED * MU_STEP,
-            None => self.mu_final(),
-        };
-        self.solve_at(&mut beta, lambda, mu0)?;
         Ok(CurvePoint {
             duration: Timing::from_beta(&self.m.tau, &beta).duration(),
             energy: self.m.energy_of(&beta),
             slope: -lambda,
-            smooth: smooth.unwrap_or_else(|| beta.clone()),
+            smooth,
+            tangent,
             beta,
         })
+    }
+
+    /// d β / d ln λ at the centre just found (its factorisation is the last one): the
+    /// stationarity `∇E_μ + λ ∇T = 0` differentiated, `H dβ = −λ ∇T d ln λ`.
+    fn tangent(&mut self, lambda: f64) -> Vec<f64> {
+        let mut z = self.t_cur.g.clone();
+        if z.len() != self.ldl.0.len() || lambda <= 0.0 {
+            return Vec::new();
+        }
+        solve_ldl(&self.ldl, &mut z);
+        z.iter_mut().for_each(|v| *v *= -lambda);
+        z
+    }
+
+    /// Where the point at λ starts from neighbour `p`: its smooth centre moved along its
+    /// tangent (Euler predictor in ln λ), shortened until strictly feasible.
+    fn start_from(&self, p: &CurvePoint, lambda: f64) -> Vec<f64> {
+        let lp = -p.slope;
+        if p.tangent.len() != p.smooth.len() || !(lp > 0.0 && lambda > 0.0) {
+            return p.smooth.clone();
+        }
+        let w = Weights { mu: 1.0, lambda };
+        let (mut a, mut b) = (Value(0.0), Value(0.0));
+        let mut k = (lambda / lp).ln();
+        for _ in 0..4 {
+            let x: Vec<f64> = p
+                .smooth
+                .iter()
+                .zip(&p.tangent)
+                .map(|(s, t)| s + k * t)
+                .collect();
+            if self.eval(&x, w, &mut a, &mut b) {
+                return x;
+            }
+            k *= 0.5;
+        }
+        p.smooth.clone()
     }
 
     /// A strictly feasible start: β = c·β_max for the largest c tried that satisfies every row.
@@ -540,12 +581,13 @@ impl<'m> Barrier<'m> {
             } else {
                 ks - std::f64::consts::LN_2
             };
-            let from = if limit - short.duration < long.duration - limit {
-                &short.smooth
+            let near = if limit - short.duration < long.duration - limit {
+                &short
             } else {
-                &long.smooth
+                &long
             };
-            let p = self.point_at(&from.clone(), k.exp())?;
+            let from = self.start_from(near, k.exp());
+            let p = self.point_at(&from, k.exp())?;
             if p.duration <= limit {
                 short = p;
                 side = if side == -1 { 1 } else { -1 };
@@ -571,6 +613,7 @@ impl<'m> Barrier<'m> {
             slope: f64::NEG_INFINITY,
             beta: m.ub.clone(),
             smooth: Vec::new(),
+            tangent: Vec::new(),
         };
         let mut beta = self
             .start()
@@ -597,7 +640,7 @@ impl<'m> Barrier<'m> {
         let mut first = self.point_at(&beta, lambda)?;
         while first.duration > m.t0 * 1.001 && lambda < 1e12 * self.scale / m.t0 {
             lambda *= 8.0;
-            let from = first.smooth.clone();
+            let from = self.start_from(&first, lambda);
             first = self.point_at(&from, lambda)?;
         }
         let mut pts = vec![reference, first];
@@ -611,7 +654,7 @@ impl<'m> Barrier<'m> {
             } else {
                 0.0
             };
-            let from = last.smooth.clone();
+            let from = self.start_from(last, lambda);
             let p = self.point_at(&from, lambda)?;
             pts.push(p);
         }
@@ -622,6 +665,9 @@ impl<'m> Barrier<'m> {
     /// Inserts points between neighbours whose chord is farther than the tolerance from their
     /// tangents.
     fn refine(&mut self, pts: &mut Vec<CurvePoint>, opts: &CurveOptions) -> Result<(), ExactError> {
+        // An interval is settled once a point inserted into it lay within half the tolerance of
+        // the chord it splits: the tangent bound is loose where the slope is steep.
+        let mut settled = vec![false; pts.len()];
         let mut i = 1;
         let mut inserted = 0;
         while i + 1 < pts.len() && inserted < 400 {
@@ -630,17 +676,19 @@ impl<'m> Barrier<'m> {
             let gap = if la > lb && b.duration > a.duration {
                 let tx = (b.energy - a.energy + lb * b.duration - la * a.duration) / (lb - la);
                 let tx = tx.clamp(a.duration, b.duration);
-                let chord = a.energy
-                    + (b.energy - a.energy) * (tx - a.duration) / (b.duration - a.duration);
-                chord - (a.energy - la * (tx - a.duration))
+                chord(a, b, tx) - (a.energy - la * (tx - a.duration))
             } else {
                 0.0
             };
-            if gap > opts.tolerance * b.energy.abs().max(1e-9) && la > 0.0 {
+            let tol = opts.tolerance * b.energy.abs().max(1e-9);
+            if !settled[i] && gap > tol && la > 0.0 {
                 let lambda = if lb > 0.0 { (la * lb).sqrt() } else { 0.5 * la };
-                let from = a.smooth.clone();
+                let from = self.start_from(a, lambda);
                 let p = self.point_at(&from, lambda)?;
-                if p.duration > pts[i].duration && p.duration < pts[i + 1].duration {
+                if p.duration > a.duration && p.duration < b.duration {
+                    let close = chord(a, b, p.duration) - p.energy <= 0.5 * tol;
+                    settled[i] = close;
+                    settled.insert(i + 1, close);
                     pts.insert(i + 1, p);
                     inserted += 1;
                     continue;
@@ -650,6 +698,11 @@ impl<'m> Barrier<'m> {
         }
         Ok(())
     }
+}
+
+/// The chord of points `a` and `b` at duration `t`.
+fn chord(a: &CurvePoint, b: &CurvePoint, t: f64) -> f64 {
+    a.energy + (b.energy - a.energy) * (t - a.duration) / (b.duration - a.duration)
 }
 
 /// |acceleration| (`kind` 0, eq. 4) or |torque| (1, eq. 5) of end row `r` at (u, β).
