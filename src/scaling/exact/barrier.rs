@@ -49,6 +49,15 @@ struct Weights {
     lambda: f64,
 }
 
+/// One segment as its terms see it: index, β at its ends, u (a function of both), μ.
+#[derive(Debug, Clone, Copy)]
+struct Segment<N> {
+    i: usize,
+    b: (f64, f64),
+    u: N,
+    mu: f64,
+}
+
 /// One exact point of an energy function.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurvePoint {
@@ -187,9 +196,13 @@ impl<'m> Barrier<'m> {
                 .axpy(1.0, N::lin(b1, 0.0, 1.0).sqrt());
             dur.add(i, r.recip().scale(2.0 * d)); // eq. (13)
             let u = N::lin((b1 - b0) / (2.0 * d), -0.5 / d, 0.5 / d);
-            if !self.segment_energy(i, (b0, b1), u, w.mu, out)
-                || !self.segment_limits(i, (b0, b1), u, w.mu, out)
-            {
+            let seg = Segment {
+                i,
+                b: (b0, b1),
+                u,
+                mu: w.mu,
+            };
+            if !self.segment_energy(seg, out) || !self.segment_limits(seg, out) {
                 return false;
             }
         }
@@ -198,14 +211,8 @@ impl<'m> Barrier<'m> {
     }
 
     /// The energy terms of segment `i`'s quadrature nodes.
-    fn segment_energy<N: Num, S: Sink<N>>(
-        &self,
-        i: usize,
-        (b0, b1): (f64, f64),
-        u: N,
-        mu: f64,
-        out: &mut S,
-    ) -> bool {
+    fn segment_energy<N: Num, S: Sink<N>>(&self, seg: Segment<N>, out: &mut S) -> bool {
+        let (i, (b0, b1), u, mu) = (seg.i, seg.b, seg.u, seg.mu);
         let m = self.m;
         let k = m.nodes.len() / (m.tau.len() - 1);
         let mut full = N::zero();
@@ -243,14 +250,8 @@ impl<'m> Barrier<'m> {
 
     /// The barriers of the acceleration and torque rows at both ends of segment `i` that are
     /// in `self.active` (all when it is empty); the others are only checked.
-    fn segment_limits<N: Num, S: Sink<N>>(
-        &self,
-        i: usize,
-        (b0, b1): (f64, f64),
-        u: N,
-        mu: f64,
-        out: &mut S,
-    ) -> bool {
+    fn segment_limits<N: Num, S: Sink<N>>(&self, seg: Segment<N>, out: &mut S) -> bool {
+        let (i, (b0, b1), u, mu) = (seg.i, seg.b, seg.u, seg.mu);
         let m = self.m;
         let mut total = N::zero();
         for end in 0..2 {
