@@ -180,16 +180,6 @@ pub enum EnergyMethod {
     Exact,
 }
 
-impl EnergyMethod {
-    /// Lower-case name, as the language and the command line write it.
-    pub fn name(self) -> &'static str {
-        match self {
-            EnergyMethod::Dp => "dp",
-            EnergyMethod::Exact => "exact",
-        }
-    }
-}
-
 /// Grid sizes of the dynamic-time-scaling DP (paper: N_tau, N_nu, N_t).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DpGrid {

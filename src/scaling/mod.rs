@@ -331,13 +331,14 @@ impl OperationScaling {
         let mut durations: Vec<f64> = pts.iter().map(|p| p.duration).collect();
         let mut dynamic: Vec<f64> = pts.iter().map(|p| p.energy).collect();
         let top = self.dp.grid.stretch * self.dp.t0;
+        let hold = self.holding_powers().1;
         if let (Some(&t), Some(&e)) = (durations.last(), dynamic.last())
             && t < top * (1.0 - 1e-12)
         {
             durations.push(top);
-            dynamic.push(e + self.holding_powers().1 * (top - t));
+            dynamic.push(e + hold * (top - t));
         }
-        let (dynamic, _) = finish_then_hold(&durations, &dynamic, self.holding_powers().1);
+        let (dynamic, _) = finish_then_hold(&durations, &dynamic, hold);
         Ok(self.curves_from(durations, dynamic))
     }
 
