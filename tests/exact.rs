@@ -230,7 +230,7 @@ type Point = (f64, f64, f64, f64, bool, f64);
 fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
     let mut s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
     let c = s.curves();
-    s.method = cellc::model::EnergyMethod::Exact;
+    s.use_exact();
     let e = s.try_curves().expect("exact method");
     let opts = ExactOptions::default();
     let m = ExactModel::new(&s, &opts).expect("model");

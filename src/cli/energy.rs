@@ -343,14 +343,14 @@ pub fn scaled_motion(
     super::trajectory::check_samples(&cell.op(op).qualified_name(), t, period)?;
     let method = grid.method(cell.settings.energy_method);
     let grid = grid.apply(cell.settings.dp)?;
-    let mut s = scaling::OperationScaling::from_parts(
+    let s = scaling::OperationScaling::from_parts_with(
         robot.clone(),
         reference.clone(),
         grid,
         cell.settings.regeneration,
+        method,
     )
     .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-    s.method = method;
     let strategy = match strategy {
         ScalingArg::Dynamic => scaling::trace::Strategy::Dynamic,
         ScalingArg::Linear => scaling::trace::Strategy::Linear,

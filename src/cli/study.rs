@@ -133,7 +133,7 @@ fn run_grid(
     grid: DpGrid,
 ) -> Result<(EnergyCurves, f64), CliError> {
     let start = std::time::Instant::now();
-    let s = OperationScaling::new(cell, op, grid)
+    let s = OperationScaling::with_method(cell, op, grid, crate::model::EnergyMethod::Dp)
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
     let c = s.curves();
     Ok((c, start.elapsed().as_secs_f64()))

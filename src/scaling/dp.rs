@@ -937,6 +937,25 @@ impl DpModel {
         regen: Regeneration,
         frac_rows: usize,
     ) -> Result<DpModel, DpError> {
+        let mut model = Self::baselines(samples, grid, regen, frac_rows)?;
+        let n_nu = model.nu.len();
+        model.inside = model.inside_masks();
+        model.sources = (0..n_nu).map(|l| model.sources_of(l * frac_rows)).collect();
+        (model.step_costs, model.cost_start) = model.cost_table();
+        (model.arcs, model.arc_start) = model.build_arcs();
+        Ok(model)
+    }
+
+    /// The same model without its transitions (the cost table and the arcs, most of the
+    /// building time): enough for the baselines ([`constant_nu_energies`](Self::constant_nu_energies))
+    /// and the grids, which is all `energy_method exact` uses. The DP itself must not run on
+    /// it ([`has_transitions`](Self::has_transitions)).
+    pub fn baselines(
+        samples: &PathSamples,
+        grid: DpGrid,
+        regen: Regeneration,
+        frac_rows: usize,
+    ) -> Result<DpModel, DpError> {
         Self::check_grid(&grid)?;
         check_parameter(
             GridParameter::FracRows,
@@ -1012,12 +1031,14 @@ impl DpModel {
             arcs: Vec::new(),
             arc_start: Vec::new(),
         };
-        model.inside = model.inside_masks();
-        model.sources = (0..n_nu).map(|l| model.sources_of(l * fr)).collect();
-        (model.step_costs, model.cost_start) = model.cost_table();
         model.lin = model.linear_table();
-        (model.arcs, model.arc_start) = model.build_arcs();
         Ok(model)
+    }
+
+    /// Whether the DP can run on this model (built by [`new`](Self::new), not
+    /// [`baselines`](Self::baselines)).
+    pub fn has_transitions(&self) -> bool {
+        self.sources.len() == self.nu.len()
     }
 
     /// The transition costs of every step k ≥ 1 into every grid row, evaluated [`LANES`] at a
@@ -1514,6 +1535,13 @@ fn first_step(model: &DpModel, data: &mut DpData) {
 /// trajectory reaches). With `keep`, every layer is stored in `data` for [`trace_nu`].
 pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
     let nt = model.grid.n_t;
+    debug_assert!(
+        model.has_transitions(),
+        "the DP runs on a baselines-only model"
+    );
+    if !model.has_transitions() {
+        return vec![f64::INFINITY; nt];
+    }
     let n_nu = model.nu.len();
     let n_rows = model.vnu.len();
     let n_tau = model.grid.n_tau;

@@ -81,8 +81,9 @@ pub struct OperationScaling {
     /// with ever finer lateness steps, on the same path samples.
     pub fine: Vec<DpModel>,
     /// How [`try_curves`](Self::try_curves) computes the dynamic energy function (the cell's
-    /// `energy_method`; the DP for [`from_parts`](Self::from_parts)).
-    pub method: EnergyMethod,
+    /// `energy_method`; the DP for [`from_parts`](Self::from_parts)). Private: a model built
+    /// for the exact method cannot run the DP.
+    method: EnergyMethod,
 }
 
 /// Motor constants of a robot in the DP's form.
@@ -194,6 +195,16 @@ pub fn path_samples(
 impl OperationScaling {
     /// Builds the robot model, the reference and the DP model of motion `op` with `grid`.
     pub fn new(cell: &Cell, op: OpId, grid: DpGrid) -> Result<OperationScaling, ScalingError> {
+        Self::with_method(cell, op, grid, cell.settings.energy_method)
+    }
+
+    /// The same with `method` instead of the cell's `energy_method`.
+    pub fn with_method(
+        cell: &Cell,
+        op: OpId,
+        grid: DpGrid,
+        method: EnergyMethod,
+    ) -> Result<OperationScaling, ScalingError> {
         let operation = cell.operations.get(op.0).ok_or(ScalingError::NotAMotion)?;
         if !matches!(operation.kind, OperationKind::Move(_)) {
             return Err(ScalingError::NotAMotion);
@@ -206,19 +217,40 @@ impl OperationScaling {
         let robot = RobotModel::from_robot(decl).map_err(ScalingError::Dynamics)?;
         let reference =
             trajectory::reference(cell, op, &robot).map_err(ScalingError::Trajectory)?;
-        let mut s = Self::from_parts(robot, reference, grid, cell.settings.regeneration)?;
-        s.method = cell.settings.energy_method;
-        Ok(s)
+        Self::from_parts_with(robot, reference, grid, cell.settings.regeneration, method)
     }
 
-    /// The same from a robot model and a reference already at hand.
+    /// The same from a robot model and a reference already at hand, with the DP.
     pub fn from_parts(
         robot: RobotModel,
         reference: Reference,
         grid: DpGrid,
         regen: Regeneration,
     ) -> Result<OperationScaling, ScalingError> {
+        Self::from_parts_with(robot, reference, grid, regen, EnergyMethod::Dp)
+    }
+
+    /// [`from_parts`](Self::from_parts) with `method`: for the exact method the DP model is
+    /// built for the baselines only ([`DpModel::baselines`]) and has no refinement runs, so
+    /// the DP functions ([`curves`](Self::curves) and the others that run it) need the DP.
+    pub fn from_parts_with(
+        robot: RobotModel,
+        reference: Reference,
+        grid: DpGrid,
+        regen: Regeneration,
+        method: EnergyMethod,
+    ) -> Result<OperationScaling, ScalingError> {
         let samples = path_samples(&robot, &reference, grid.n_tau, dp::DEFAULT_SUB)?;
+        if method == EnergyMethod::Exact {
+            let dp = DpModel::baselines(&samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
+            return Ok(OperationScaling {
+                robot,
+                reference,
+                dp,
+                fine: Vec::new(),
+                method,
+            });
+        }
         let dp = DpModel::new(&samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
         // The refinement runs share one ν grid: one cost table, reused on each lateness grid.
         let mut fine: Vec<DpModel> = Vec::with_capacity(grid.refine);
@@ -236,6 +268,16 @@ impl OperationScaling {
             fine,
             method: EnergyMethod::Dp,
         })
+    }
+
+    /// How the dynamic energy function is computed.
+    pub fn method(&self) -> EnergyMethod {
+        self.method
+    }
+
+    /// Switches to the exact method (the DP model stays, for the baselines).
+    pub fn use_exact(&mut self) {
+        self.method = EnergyMethod::Exact;
     }
 
     /// Every run: the whole range first, then the refinement runs.

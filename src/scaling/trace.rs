@@ -95,7 +95,7 @@ pub fn trace(
 ) -> Result<Traced, ScalingError> {
     let m = &s.dp;
     let (profile, dp_energy) = match strategy {
-        Strategy::Dynamic if s.method == EnergyMethod::Exact => exact_profile(s, duration)?,
+        Strategy::Dynamic if s.method() == EnergyMethod::Exact => exact_profile(s, duration)?,
         Strategy::Dynamic => {
             // The motion the energy function stands for (it may end early and hold), from the
             // run the function takes its value from there.

@@ -38,7 +38,7 @@ mod scalar;
 
 use super::{ExactError, ExactModel, Timing};
 use crate::model::Regeneration;
-use scalar::{Band, Num, Sink, Value};
+use scalar::{Band, NodePoly, Num, Sink, Value};
 
 /// What the barrier problem minimises besides the energy.
 #[derive(Debug, Clone, Copy)]
@@ -49,11 +49,13 @@ struct Weights {
     lambda: f64,
 }
 
-/// One segment as its terms see it: index, β at its ends, u (a function of both), μ.
+/// One segment as its terms see it: index, β at its ends and their square roots, u (a
+/// function of both), μ.
 #[derive(Debug, Clone, Copy)]
 struct Segment<N> {
     i: usize,
     b: (f64, f64),
+    sqrt: (N, N),
     u: N,
     mu: f64,
 }
@@ -105,6 +107,9 @@ impl Default for CurveOptions {
 /// The barrier method's state and buffers for one model (no allocation per Newton step).
 pub struct Barrier<'m> {
     m: &'m ExactModel,
+    /// Each quadrature node's integrand expanded ([`NodePoly`]): summed over joints for `full`
+    /// and `bus`, one per joint and node (node-major) for `none`.
+    poly: Vec<NodePoly>,
     /// Energy scale for tolerances, J.
     scale: f64,
     cur: Band,
@@ -126,6 +131,11 @@ pub struct Barrier<'m> {
 /// steps of 1e-9).
 const MU_FINAL: f64 = 1e-9;
 const MU_FINAL_CLIPPED: f64 = 1e-7;
+/// Newton decrement, in units of μ, at which a point's centrings stop (at the final μ, and a
+/// clipped point's first centring at [`MU_CLIPPED`], which only seeds the next point): the
+/// barrier objective divided by μ is self-concordant, so the iterate is then that close to the
+/// centre in its own metric (Boyd & Vandenberghe §9.6, §11.5).
+const CENTRE_TOL: f64 = 10.0;
 /// Where the points of clipped modes are centred first, and the factor between centrings.
 const MU_CLIPPED: f64 = 1e-6;
 const MU_STEP: f64 = 0.1;
@@ -142,6 +152,7 @@ impl<'m> Barrier<'m> {
         let e = m.energy_of(&m.ub);
         Barrier {
             m,
+            poly: node_polys(m),
             scale: if e.is_finite() {
                 e.abs().max(1e-3)
             } else {
@@ -180,7 +191,8 @@ impl<'m> Barrier<'m> {
             let p2 = b * (ub - b);
             let d1 = -w.mu * (ub - 2.0 * b) / p2;
             let d2 = w.mu * (1.0 / (b * b) + 1.0 / ((ub - b) * (ub - b)));
-            let t = N::lin(b, 1.0, 0.0).chain(-w.mu * p2.ln(), d1, d2);
+            out.log(p2);
+            let t = N::lin(b, 1.0, 0.0).chain(0.0, d1, d2);
             // A one-point term: on (p, p + 1), or (p − 1, p) at the last point.
             if p + 1 < n {
                 out.add(p, t);
@@ -191,14 +203,14 @@ impl<'m> Barrier<'m> {
         for i in 0..n - 1 {
             let (b0, b1) = (beta[i], beta[i + 1]);
             let d = m.tau[i + 1] - m.tau[i];
-            let r = N::lin(b0, 1.0, 0.0)
-                .sqrt()
-                .axpy(1.0, N::lin(b1, 0.0, 1.0).sqrt());
+            let sqrt = (N::lin(b0, 1.0, 0.0).sqrt(), N::lin(b1, 0.0, 1.0).sqrt());
+            let r = sqrt.0.axpy(1.0, sqrt.1);
             dur.add(i, r.recip().scale(2.0 * d)); // eq. (13)
             let u = N::lin((b1 - b0) / (2.0 * d), -0.5 / d, 0.5 / d);
             let seg = Segment {
                 i,
                 b: (b0, b1),
+                sqrt,
                 u,
                 mu: w.mu,
             };
@@ -206,6 +218,8 @@ impl<'m> Barrier<'m> {
                 return false;
             }
         }
+        // Every log term above has this μ.
+        out.close_logs(w.mu);
         out.add_scaled(w.lambda, dur);
         true
     }
@@ -223,23 +237,15 @@ impl<'m> Barrier<'m> {
             if bq.val() <= 0.0 {
                 return false;
             }
-            let nu = bq.sqrt();
-            let inv = nu.recip();
-            let rows = &m.node_rows[q * m.dof..(q + 1) * m.dof];
-            let mut sum = N::zero();
-            for (r, dr) in rows.iter().zip(&m.drives) {
-                // eq. (5), then P/ν of eq. (7): k T²/ν + e q0' T
-                let t = u.scale(r.a).axpy(r.b, bq).axpy(r.c, nu).plus(r.d);
-                let f = t.mul(t).mul(inv).scale(dr.copper).axpy(dr.emf * r.dq, t);
-                match m.regen {
-                    Regeneration::None => out.epigraph(i, f, node.w, mu),
-                    _ => sum = sum.axpy(1.0, f),
-                }
-            }
+            // eq. (5), then P/ν of eq. (7): k T²/ν + e q0' T, as node polynomials
             match m.regen {
-                Regeneration::Full => full = full.axpy(node.w, sum),
-                Regeneration::Bus => out.epigraph(i, sum, node.w, mu),
-                Regeneration::None => {}
+                Regeneration::Full => full = full.axpy(node.w, N::poly(u, bq, &self.poly[q])),
+                Regeneration::Bus => out.epigraph(i, N::poly(u, bq, &self.poly[q]), node.w, mu),
+                Regeneration::None => {
+                    for p in &self.poly[q * m.dof..(q + 1) * m.dof] {
+                        out.epigraph(i, N::poly(u, bq, p), node.w, mu);
+                    }
+                }
             }
         }
         if m.regen == Regeneration::Full {
@@ -255,10 +261,10 @@ impl<'m> Barrier<'m> {
         let m = self.m;
         let mut total = N::zero();
         for end in 0..2 {
-            let bt = if end == 0 {
-                N::lin(b0, 1.0, 0.0)
+            let (bt, st) = if end == 0 {
+                (N::lin(b0, 1.0, 0.0), seg.sqrt.0)
             } else {
-                N::lin(b1, 0.0, 1.0)
+                (N::lin(b1, 0.0, 1.0), seg.sqrt.1)
             };
             let first = (2 * i + end) * m.dof;
             let rows = &m.end_rows[first..first + m.dof];
@@ -268,7 +274,7 @@ impl<'m> Barrier<'m> {
                         continue;
                     }
                     if !self.active.is_empty() && !self.active[2 * (first + j) + kind] {
-                        if row_use(r, kind, u.val(), bt.val()) >= lim {
+                        if row_use(r, kind, u.val(), (bt.val(), st.val())) >= lim {
                             return false;
                         }
                         continue;
@@ -276,7 +282,7 @@ impl<'m> Barrier<'m> {
                     let v = if kind == 0 {
                         u.scale(r.dq).axpy(r.ddq, bt) // eq. (4)
                     } else {
-                        u.scale(r.a).axpy(r.b, bt).axpy(r.c, bt.sqrt()).plus(r.d) // eq. (5)
+                        u.scale(r.a).axpy(r.b, bt).axpy(r.c, st).plus(r.d) // eq. (5)
                     };
                     // −μ log(L − v) − μ log(L + v) = −μ log(L² − v²)
                     let vv = v.val();
@@ -286,7 +292,8 @@ impl<'m> Barrier<'m> {
                     }
                     let d1 = 2.0 * mu * vv / gap;
                     let d2 = 2.0 * mu * (lim * lim + vv * vv) / (gap * gap);
-                    total = total.axpy(1.0, v.chain(-mu * gap.ln(), d1, d2));
+                    out.log(gap);
+                    total = total.axpy(1.0, v.chain(0.0, d1, d2));
                 }
             }
         }
@@ -310,7 +317,7 @@ impl<'m> Barrier<'m> {
             let u = (beta[i + 1] - beta[i]) / (2.0 * d);
             for end in 0..2 {
                 let first = (2 * i + end) * m.dof;
-                let bt = beta[i + end];
+                let bt = (beta[i + end], beta[i + end].max(0.0).sqrt());
                 for (j, (r, bd)) in m.end_rows[first..first + m.dof]
                     .iter()
                     .zip(&m.bounds)
@@ -342,19 +349,24 @@ impl<'m> Barrier<'m> {
                 reg *= 100.0;
                 continue;
             }
-            self.step.clear();
-            self.step.extend(self.cur.g.iter().map(|g| -g));
-            solve_ldl(&self.ldl, &mut self.step);
-            let dec: f64 = -self
-                .cur
-                .g
-                .iter()
-                .zip(&self.step)
-                .map(|(a, b)| a * b)
-                .sum::<f64>();
-            return (dec.is_finite() && self.step.iter().all(|s| s.is_finite())).then_some(dec);
+            return self.solve_step();
         }
         None
+    }
+
+    /// The step `−H⁻¹ g` of `cur`'s gradient with the factorisation at hand, and its decrement.
+    fn solve_step(&mut self) -> Option<f64> {
+        self.step.clear();
+        self.step.extend(self.cur.g.iter().map(|g| -g));
+        solve_ldl(&self.ldl, &mut self.step);
+        let dec: f64 = -self
+            .cur
+            .g
+            .iter()
+            .zip(&self.step)
+            .map(|(a, b)| a * b)
+            .sum::<f64>();
+        (dec.is_finite() && self.step.iter().all(|s| s.is_finite())).then_some(dec)
     }
 
     /// LDLᵀ of the band of `cur` plus `reg` on the diagonal.
@@ -398,7 +410,8 @@ impl<'m> Barrier<'m> {
 
     /// The Newton iterations of [`center`](Self::center) with the rows active now.
     fn newton(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
-        let (mut trial_beta, mut val, mut dur) = (beta.to_vec(), Value(0.0), Value(0.0));
+        let (mut trial_beta, mut val, mut dur) =
+            (beta.to_vec(), Value::default(), Value::default());
         for _ in 0..MAX_NEWTON {
             let mut cur = std::mem::take(&mut self.cur);
             let mut t_cur = std::mem::take(&mut self.t_cur);
@@ -425,7 +438,7 @@ impl<'m> Barrier<'m> {
                     *t = b + alpha * s;
                 }
                 let ok = self.eval(&trial_beta, w, &mut val, &mut dur);
-                if ok && val.0 <= self.cur.f - 1e-4 * alpha * dec {
+                if ok && val.f <= self.cur.f - 1e-4 * alpha * dec {
                     beta.copy_from_slice(&trial_beta);
                     break;
                 }
@@ -449,7 +462,7 @@ impl<'m> Barrier<'m> {
                 lambda,
             };
             let last = mu <= self.mu_final() * 1.0001;
-            let tol = if last { 1e-8 } else { 1e-2 * mu } * self.scale;
+            let tol = if last { CENTRE_TOL } else { 1e-2 } * mu * self.scale;
             self.center(beta, w, tol)?;
             if last {
                 return Ok(());
@@ -474,7 +487,7 @@ impl<'m> Barrier<'m> {
                     mu: MU_CLIPPED * self.scale,
                     lambda,
                 };
-                self.center(&mut beta, w, 1e-2 * MU_CLIPPED * self.scale)?;
+                self.center(&mut beta, w, CENTRE_TOL * MU_CLIPPED * self.scale)?;
                 let out = (beta.clone(), self.tangent(lambda));
                 self.solve_at(&mut beta, lambda, MU_CLIPPED * MU_STEP)?;
                 out
@@ -510,7 +523,7 @@ impl<'m> Barrier<'m> {
             return p.smooth.clone();
         }
         let w = Weights { mu: 1.0, lambda };
-        let (mut a, mut b) = (Value(0.0), Value(0.0));
+        let (mut a, mut b) = (Value::default(), Value::default());
         let mut k = (lambda / lp).ln();
         for _ in 0..4 {
             let x: Vec<f64> = p
@@ -533,7 +546,7 @@ impl<'m> Barrier<'m> {
             mu: 1.0,
             lambda: 0.0,
         };
-        let (mut a, mut b) = (Value(0.0), Value(0.0));
+        let (mut a, mut b) = (Value::default(), Value::default());
         [0.98, 0.9, 0.75, 0.5, 0.3, 0.15, 0.05, 0.01]
             .into_iter()
             .map(|c| self.m.ub.iter().map(|u| c * u).collect::<Vec<f64>>())
@@ -620,7 +633,7 @@ impl<'m> Barrier<'m> {
             .start()
             .ok_or(ExactError::Infeasible { duration: top })?;
         // Centred from a large μ down to where the points start (module doc).
-        let mut lambda = 1e3 * self.scale / m.t0;
+        let mut lambda = 1e2 * self.scale / m.t0;
         let smooth_mu = match m.regen {
             Regeneration::Full => self.mu_final(),
             _ => MU_CLIPPED,
@@ -650,7 +663,10 @@ impl<'m> Barrier<'m> {
             if last.duration >= top || last.slope == 0.0 {
                 break;
             }
-            lambda = if lambda > floor {
+            // By convexity E(t) ≥ E(T) + slope·(t − T): once that allows no more than a tenth of
+            // the tolerance up to `top`, the last point (λ = 0, T*) is all that is left.
+            let rest = -last.slope * (top - last.duration);
+            lambda = if lambda > floor && rest > 0.1 * opts.tolerance * last.energy.abs() {
                 lambda * LAMBDA_STEP
             } else {
                 0.0
@@ -701,17 +717,36 @@ impl<'m> Barrier<'m> {
     }
 }
 
+/// The node polynomials of `m` (see [`Barrier::poly`]).
+fn node_polys(m: &ExactModel) -> Vec<NodePoly> {
+    let joint = |(r, dr): (&super::JointRow, &super::JointDrive)| {
+        NodePoly::joint(r.a, r.b, r.c, r.d, dr.copper, dr.emf * r.dq)
+    };
+    let nodes = m.node_rows.chunks(m.dof);
+    match m.regen {
+        Regeneration::None => nodes
+            .flat_map(|rows| rows.iter().zip(&m.drives).map(joint))
+            .collect(),
+        _ => nodes
+            .map(|rows| {
+                let sum = rows.iter().zip(&m.drives).map(joint);
+                sum.fold(NodePoly::default(), NodePoly::add)
+            })
+            .collect(),
+    }
+}
+
 /// The chord of points `a` and `b` at duration `t`.
 fn chord(a: &CurvePoint, b: &CurvePoint, t: f64) -> f64 {
     a.energy + (b.energy - a.energy) * (t - a.duration) / (b.duration - a.duration)
 }
 
-/// |acceleration| (`kind` 0, eq. 4) or |torque| (1, eq. 5) of end row `r` at (u, β).
-fn row_use(r: &super::JointRow, kind: usize, u: f64, beta: f64) -> f64 {
+/// |acceleration| (`kind` 0, eq. 4) or |torque| (1, eq. 5) of end row `r` at u and (β, √β).
+fn row_use(r: &super::JointRow, kind: usize, u: f64, (beta, sqrt): (f64, f64)) -> f64 {
     if kind == 0 {
         (r.dq * u + r.ddq * beta).abs()
     } else {
-        (r.a * u + r.b * beta + r.c * beta.max(0.0).sqrt() + r.d).abs()
+        (r.a * u + r.b * beta + r.c * sqrt + r.d).abs()
     }
 }
 

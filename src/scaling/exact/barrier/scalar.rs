@@ -45,6 +45,7 @@ impl D2 {
             ..self
         }
     }
+    #[cfg(test)]
     fn mul(self, o: D2) -> D2 {
         let (a, b) = (self, o);
         D2 {
@@ -77,6 +78,73 @@ impl D2 {
     fn recip(self) -> D2 {
         let r = 1.0 / self.v;
         self.chain(r, -r * r, 2.0 * r * r * r)
+    }
+}
+
+/// A quadrature node's energy integrand `k T²/ν + e q0' T` (eq. 5 and 7: T = a u + b β + c ν + d,
+/// ν = √β), or a sum of them over joints, expanded in (u, ν) once per node:
+/// `u²·p0/ν + u (p1 ν + p2 + p3/ν) + p4 ν³ + p5 ν² + p6 ν + p7 + p8/ν`. A Newton step then
+/// costs one polynomial per node instead of one per joint and node.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct NodePoly(pub(super) [f64; 9]);
+
+impl NodePoly {
+    /// One joint's integrand from its row (a, b, c, d, q0') and drive (k, e).
+    pub(super) fn joint(a: f64, b: f64, c: f64, d: f64, k: f64, e: f64) -> NodePoly {
+        NodePoly([
+            k * a * a,
+            2.0 * k * a * b,
+            2.0 * k * a * c + e * a,
+            2.0 * k * a * d,
+            k * b * b,
+            2.0 * k * b * c + e * b,
+            k * c * c + 2.0 * k * b * d + e * c,
+            2.0 * k * c * d + e * d,
+            k * d * d,
+        ])
+    }
+
+    /// `self + o`.
+    pub(super) fn add(self, o: NodePoly) -> NodePoly {
+        let mut p = self.0;
+        p.iter_mut().zip(o.0).for_each(|(x, y)| *x += y);
+        NodePoly(p)
+    }
+
+    /// The value at (u, ν) with 1/ν = `inv`.
+    fn value(&self, u: f64, nu: f64, inv: f64) -> f64 {
+        let p = &self.0;
+        u * (u * p[0] * inv + p[1] * nu + p[2] + p[3] * inv)
+            + ((p[4] * nu + p[5]) * nu + p[6]) * nu
+            + p[7]
+            + p[8] * inv
+    }
+
+    /// Value, ∂u, ∂β, ∂²u, ∂u∂β, ∂²β at (u, β).
+    fn derivatives(&self, u: f64, beta: f64) -> [f64; 6] {
+        let p = &self.0;
+        let nu = beta.sqrt();
+        let inv = 1.0 / nu;
+        let (i2, i3) = (inv * inv, inv * inv * inv);
+        // f = u² A(ν) + u B(ν) + C(ν)
+        let a = p[0] * inv;
+        let b = p[1] * nu + p[2] + p[3] * inv;
+        let (a1, a2) = (-p[0] * i2, 2.0 * p[0] * i3);
+        let (b1, b2) = (p[1] - p[3] * i2, 2.0 * p[3] * i3);
+        let c1 = (3.0 * p[4] * nu + 2.0 * p[5]) * nu + p[6] - p[8] * i2;
+        let c2 = 6.0 * p[4] * nu + 2.0 * p[5] + 2.0 * p[8] * i3;
+        let f_nu = u * (u * a1 + b1) + c1;
+        let f_nunu = u * (u * a2 + b2) + c2;
+        // ν = √β: ν' = 1/(2ν), ν'' = −1/(4ν³)
+        let (n1, n2) = (0.5 * inv, -0.25 * i3);
+        [
+            self.value(u, nu, inv),
+            2.0 * u * a + b,
+            f_nu * n1,
+            2.0 * a,
+            (2.0 * u * a1 + b1) * n1,
+            f_nunu * n1 * n1 + f_nu * n2,
+        ]
     }
 }
 
@@ -121,10 +189,50 @@ pub(super) fn psd(h: [f64; 3]) -> [f64; 3] {
     [top * x * x / n, top * x * y / n, top * y * y / n]
 }
 
+/// A sum of logarithms kept as a product, one `ln` per range of the product instead of one per
+/// term: the barrier's logs are most of its cost. A factor that would take the product out of
+/// 1e±150 closes it first, so nothing under- or overflows.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct LogSum {
+    prod: f64,
+    sum: f64,
+}
+
+impl Default for LogSum {
+    fn default() -> Self {
+        LogSum {
+            prod: 1.0,
+            sum: 0.0,
+        }
+    }
+}
+
+impl LogSum {
+    /// Adds `ln x` (x > 0).
+    #[inline]
+    pub(super) fn push(&mut self, x: f64) {
+        let p = self.prod * x;
+        if p > 1e-150 && p < 1e150 {
+            self.prod = p;
+        } else {
+            self.sum += self.prod.ln() + x.ln();
+            self.prod = 1.0;
+        }
+    }
+
+    /// The sum, and the accumulator emptied.
+    fn take(&mut self) -> f64 {
+        let v = self.sum + self.prod.ln();
+        *self = LogSum::default();
+        v
+    }
+}
+
 /// Gradient and tridiagonal Hessian of a sum of two-point terms.
 #[derive(Debug, Clone, Default)]
 pub(super) struct Band {
     pub(super) f: f64,
+    logs: LogSum,
     pub(super) g: Vec<f64>,
     pub(super) diag: Vec<f64>,
     pub(super) off: Vec<f64>,
@@ -140,13 +248,14 @@ pub(super) trait Num: Copy {
     fn axpy(self, k: f64, o: Self) -> Self;
     fn scale(self, k: f64) -> Self;
     fn plus(self, c: f64) -> Self;
-    fn mul(self, o: Self) -> Self;
     /// `f(self)` from `f`, `f'` and `f''` at the value.
     fn chain(self, f: f64, f1: f64, f2: f64) -> Self;
     fn sqrt(self) -> Self;
     fn recip(self) -> Self;
     /// A one-point term of the first point moved to the second.
     fn second(self) -> Self;
+    /// `p` at (u, β), both linear in the two points' β (β > 0).
+    fn poly(u: Self, beta: Self, p: &NodePoly) -> Self;
 }
 
 impl Num for f64 {
@@ -168,9 +277,6 @@ impl Num for f64 {
     fn plus(self, c: f64) -> f64 {
         self + c
     }
-    fn mul(self, o: f64) -> f64 {
-        self * o
-    }
     fn chain(self, f: f64, _: f64, _: f64) -> f64 {
         f
     }
@@ -182,6 +288,10 @@ impl Num for f64 {
     }
     fn second(self) -> f64 {
         self
+    }
+    fn poly(u: f64, beta: f64, p: &NodePoly) -> f64 {
+        let nu = beta.sqrt();
+        p.value(u, nu, 1.0 / nu)
     }
 }
 
@@ -204,9 +314,6 @@ impl Num for D2 {
     fn plus(self, c: f64) -> D2 {
         D2::plus(self, c)
     }
-    fn mul(self, o: D2) -> D2 {
-        D2::mul(self, o)
-    }
     fn chain(self, f: f64, f1: f64, f2: f64) -> D2 {
         D2::chain(self, f, f1, f2)
     }
@@ -223,6 +330,18 @@ impl Num for D2 {
             h: [0.0, 0.0, self.h[0]],
         }
     }
+    fn poly(u: D2, beta: D2, p: &NodePoly) -> D2 {
+        let [f, fu, fb, fuu, fub, fbb] = p.derivatives(u.v, beta.v);
+        let (gu, gb) = (u.g, beta.g);
+        let h = |x: usize, y: usize| {
+            fuu * gu[x] * gu[y] + fub * (gu[x] * gb[y] + gb[x] * gu[y]) + fbb * gb[x] * gb[y]
+        };
+        D2 {
+            v: f,
+            g: [fu * gu[0] + fb * gb[0], fu * gu[1] + fb * gb[1]],
+            h: [h(0, 0), h(0, 1), h(1, 1)],
+        }
+    }
 }
 
 /// Where the terms of the objective are summed.
@@ -235,31 +354,47 @@ pub(super) trait Sink<N: Num> {
     fn epigraph(&mut self, i: usize, g: N, w: f64, mu: f64);
     /// Adds `λ·other` (its Hessian only for λ ≥ 0).
     fn add_scaled(&mut self, lambda: f64, other: &Self);
+    /// Adds `−μ ln x` to the value (its derivatives come with the term that has it); summed
+    /// when [`close_logs`](Self::close_logs) is called with that μ.
+    fn log(&mut self, x: f64);
+    /// Adds `−μ` times the logs of [`log`](Self::log) and of the epigraphs since the reset.
+    fn close_logs(&mut self, mu: f64);
 }
 
 /// The value of the objective alone.
 #[derive(Debug, Clone, Copy, Default)]
-pub(super) struct Value(pub(super) f64);
+pub(super) struct Value {
+    pub(super) f: f64,
+    logs: LogSum,
+}
 
 impl Sink<f64> for Value {
     fn reset(&mut self, _: usize) {
-        self.0 = 0.0;
+        *self = Value::default();
     }
     fn add(&mut self, _: usize, t: f64) {
-        self.0 += t;
+        self.f += t;
     }
     fn epigraph(&mut self, _: usize, g: f64, w: f64, mu: f64) {
         let (s, r) = clip_s(g, w, mu);
-        self.0 += w * s - mu * r.ln() - mu * s.ln();
+        self.f += w * s;
+        self.logs.push(r * s);
     }
     fn add_scaled(&mut self, lambda: f64, other: &Value) {
-        self.0 += lambda * other.0;
+        self.f += lambda * other.f;
+    }
+    fn log(&mut self, x: f64) {
+        self.logs.push(x);
+    }
+    fn close_logs(&mut self, mu: f64) {
+        self.f -= mu * self.logs.take();
     }
 }
 
 impl Sink<D2> for Band {
     fn reset(&mut self, n: usize) {
         self.f = 0.0;
+        self.logs = LogSum::default();
         for v in [&mut self.g, &mut self.diag] {
             v.clear();
             v.resize(n, 0.0);
@@ -283,7 +418,8 @@ impl Sink<D2> for Band {
     /// `μ/(r² + s²) ∇g ∇gᵀ + (μ/r) ∇²g` (∇²g projected).
     fn epigraph(&mut self, i: usize, g: D2, w: f64, mu: f64) {
         let (s, r) = clip_s(g.v, w, mu);
-        self.f += w * s - mu * r.ln() - mu * s.ln();
+        self.f += w * s;
+        self.logs.push(r * s);
         let k1 = mu / r;
         self.g[i] += k1 * g.g[0];
         self.g[i + 1] += k1 * g.g[1];
@@ -306,6 +442,14 @@ impl Sink<D2> for Band {
         for (o, h) in self.off.iter_mut().zip(&other.off) {
             *o += k * h;
         }
+    }
+
+    fn log(&mut self, x: f64) {
+        self.logs.push(x);
+    }
+
+    fn close_logs(&mut self, mu: f64) {
+        self.f -= mu * self.logs.take();
     }
 }
 
@@ -352,6 +496,45 @@ mod tests {
             c.h[0],
             h00
         );
+    }
+
+    /// A node polynomial equals the integrand `k T²/ν + e q0' T` evaluated directly, with the
+    /// same derivatives, viscous term included.
+    #[test]
+    fn node_polynomials_match_the_direct_integrand() {
+        let (a, b, c, d, k, e) = (0.8, -1.3, 0.4, 2.1, 0.05, 0.9);
+        let p =
+            NodePoly::joint(a, b, c, d, k, e).add(NodePoly::joint(-0.2, 0.5, 0.0, -1.0, 0.2, -0.4));
+        let direct = |b0: f64, b1: f64| {
+            let x = D2::lin(b0, 1.0, 0.0);
+            let y = D2::lin(b1, 0.0, 1.0);
+            let u = x.scale(-0.5 / 0.03).axpy(0.5 / 0.03, y);
+            let bq = x.scale(0.3).axpy(0.7, y);
+            let nu = bq.sqrt();
+            let f = |a: f64, b: f64, c: f64, d: f64, k: f64, e: f64| {
+                let t = u.scale(a).axpy(b, bq).axpy(c, nu).plus(d);
+                t.mul(t).mul(nu.recip()).scale(k).axpy(e, t)
+            };
+            (
+                f(a, b, c, d, k, e).axpy(1.0, f(-0.2, 0.5, 0.0, -1.0, 0.2, -0.4)),
+                u,
+                bq,
+            )
+        };
+        for (b0, b1) in [(0.6, 0.4), (0.05, 0.9), (1.0, 1.0)] {
+            let (want, u, bq) = direct(b0, b1);
+            let got = D2::poly(u, bq, &p);
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + y.abs());
+            assert!(close(got.v, want.v) && close(f64::poly(u.v, bq.v, &p), want.v));
+            assert!(
+                got.g.iter().zip(want.g).all(|(&x, y)| close(x, y)),
+                "{got:?} {want:?}"
+            );
+            assert!(
+                got.h.iter().zip(want.h).all(|(&x, y)| close(x, y)),
+                "{got:?} {want:?}"
+            );
+        }
     }
 
     /// The epigraph's minimiser tends to `max(g, 0)`.
