@@ -28,7 +28,8 @@ fn scaling(grid: DpGrid) -> OperationScaling {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
     let (cell, _) = cellc::lower::load_file(&path).expect("example loads");
     let op = cell.find_op("puma.carry").expect("operation puma.carry");
-    OperationScaling::new(&cell, op, grid).expect("DP model")
+    OperationScaling::with_method(&cell, op, grid, cellc::model::EnergyMethod::Dp)
+        .expect("DP model")
 }
 
 fn grids(refine: usize) -> [(&'static str, DpGrid); 3] {

@@ -106,7 +106,7 @@ impl Default for Settings {
             scaling: Scaling::Dynamic,
             regeneration: Regeneration::Bus,
             dp: DpGrid::default(),
-            energy_method: EnergyMethod::Dp,
+            energy_method: EnergyMethod::Exact,
             topp_points: 200,
             pwl_tolerance: PwlTolerance::Relative(0.005),
             solver: SolverLimits::default(),

@@ -44,7 +44,8 @@ fn scaling(
     c.settings.topp_points = topp;
     c.settings.regeneration = regen;
     let id = c.find_op(op).expect("operation");
-    OperationScaling::new(&c, id, grid).expect("scaling model")
+    OperationScaling::with_method(&c, id, grid, cellc::model::EnergyMethod::Dp)
+        .expect("scaling model")
 }
 
 fn single_run(n_tau: usize) -> DpGrid {

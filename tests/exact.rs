@@ -228,7 +228,9 @@ type Point = (f64, f64, f64, f64, bool, f64);
 
 /// The default DP energy function against the exact optimum on one operation.
 fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
-    let mut s = OperationScaling::new(cell, op(cell, name), cell.settings.dp).expect("op");
+    let dp = cellc::model::EnergyMethod::Dp;
+    let mut s =
+        OperationScaling::with_method(cell, op(cell, name), cell.settings.dp, dp).expect("op");
     let c = s.curves();
     s.use_exact();
     let e = s.try_curves().expect("exact method");
@@ -392,7 +394,9 @@ fn the_test_paths_are_what_they_claim() {
         assert!(peaks[j][0] < 1e-12, "joint {} moves: {:?}", j + 1, peaks[j]);
     }
     // puma.creep: at the longest duration, holding still is most of the energy.
-    let s = OperationScaling::new(&cell, op(&cell, "puma.creep"), cell.settings.dp).expect("op");
+    let dp = cellc::model::EnergyMethod::Dp;
+    let s = OperationScaling::with_method(&cell, op(&cell, "puma.creep"), cell.settings.dp, dp)
+        .expect("op");
     let c = s.curves();
     let (tf, e) = (
         c.durations[c.durations.len() - 1],
@@ -484,9 +488,9 @@ fn cli_energy_exact_and_trajectory_exact() {
     assert_eq!(out.status.code(), Some(2), "--at needs --exact");
 }
 
-/// `energy_method exact` in the cell and `--method` on the command line: the JSON says which
-/// method made the functions, its value at 1.1·T0 is Clarabel's optimum there, and a
-/// misspelled method is a positioned error with the choices.
+/// `energy_method` in the cell and `--method` on the command line: the JSON says which method
+/// made the functions, the default (`exact`) at 1.1·T0 is Clarabel's optimum there, below the
+/// DP's, and a misspelled method is a positioned error with the choices.
 #[test]
 fn energy_method_from_the_cell_and_the_command_line() {
     let text = std::fs::read_to_string("tests/cells/exact-paths.cell").expect("cell");
@@ -497,9 +501,9 @@ fn energy_method_from_the_cell_and_the_command_line() {
             &format!("    regeneration bus\n    energy_method {word}\n"),
         )
     };
-    let good = std::path::Path::new("tests/cells/zz-method-exact.cell");
+    let good = std::path::Path::new("tests/cells/zz-method-dp.cell");
     let bad = std::path::Path::new("tests/cells/zz-method-typo.cell");
-    std::fs::write(good, with("exact")).expect("write");
+    std::fs::write(good, with("dp")).expect("write");
     std::fs::write(bad, with("exakt")).expect("write");
     let json = |args: &[&str]| {
         let out = cellc(args);
@@ -523,10 +527,10 @@ fn energy_method_from_the_cell_and_the_command_line() {
         "--op",
         "ur.back",
         "--method",
-        "exact",
+        "dp",
         "--json",
     ]);
-    let dp = json(&[
+    let default = json(&[
         "energy",
         "tests/cells/exact-paths.cell",
         "--op",
@@ -536,9 +540,9 @@ fn energy_method_from_the_cell_and_the_command_line() {
     let bad_out = cellc(&["check", bad.to_str().expect("path")]);
     let _ = std::fs::remove_file(good);
     let _ = std::fs::remove_file(bad);
-    assert_eq!(from_cell["method"], "exact");
-    assert_eq!(from_flag["method"], "exact");
-    assert_eq!(dp["method"], "dp");
+    assert_eq!(from_cell["method"], "dp");
+    assert_eq!(from_flag["method"], "dp");
+    assert_eq!(default["method"], "exact");
     assert_eq!(from_cell["operations"], from_flag["operations"]);
     let curve = |doc: &serde_json::Value| {
         let o = &doc["operations"][0];
@@ -551,7 +555,7 @@ fn energy_method_from_the_cell_and_the_command_line() {
         };
         (o["t0"].as_f64().expect("t0"), v("durations"), v("dynamic"))
     };
-    let (t0, ts, es) = curve(&from_flag);
+    let (t0, ts, es) = curve(&default);
     let tf = 1.1 * t0;
     let e = cellc::scaling::interp_at(&ts, &es, tf);
     let cell = load("tests/cells/exact-paths.cell");
@@ -566,8 +570,8 @@ fn energy_method_from_the_cell_and_the_command_line() {
         "exact method {e} J against Clarabel's {} J",
         x.energy
     );
-    // The DP's default there is higher (bus, ur.back: +0.65 % at 1.1·T0).
-    let (_, ts, es) = curve(&dp);
+    // The DP there is higher (bus, ur.back: +0.65 % at 1.1·T0).
+    let (_, ts, es) = curve(&from_flag);
     assert!(cellc::scaling::interp_at(&ts, &es, tf) > e);
     assert_eq!(bad_out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&bad_out.stderr);

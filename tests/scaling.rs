@@ -302,7 +302,8 @@ fn carry(regen: Regeneration) -> OperationScaling {
     let mut c = cell();
     c.settings.regeneration = regen;
     let op = c.find_op("puma.carry").expect("puma.carry");
-    OperationScaling::new(&c, op, DpGrid::default()).expect("scaling model")
+    OperationScaling::with_method(&c, op, DpGrid::default(), cellc::model::EnergyMethod::Dp)
+        .expect("scaling model")
 }
 
 #[test]
@@ -388,7 +389,9 @@ fn long_traces_pay_coulomb_friction_from_the_first_step() {
     // through RNEA, cost 3.7 % more than the DP claimed at 4.75·T0.
     let c = cell();
     let op = c.find_op("puma.reach").expect("puma.reach");
-    let s = OperationScaling::new(&c, op, DpGrid::default()).expect("scaling model");
+    let s =
+        OperationScaling::with_method(&c, op, DpGrid::default(), cellc::model::EnergyMethod::Dp)
+            .expect("scaling model");
     let t0 = s.dp.t0;
     for f in [3.0, 4.0, 4.75] {
         let tr = trace::trace(&s, f * t0, Strategy::Dynamic, 0.004).expect("trace");
@@ -576,7 +579,8 @@ fn default_grid_matches_a_high_resolution_run() {
         n_t: 2 * (DpGrid::default().n_t - 1) + 1,
         ..DpGrid::default()
     };
-    let fine = OperationScaling::new(&c, op, fine_grid).expect("fine model");
+    let fine = OperationScaling::with_method(&c, op, fine_grid, cellc::model::EnergyMethod::Dp)
+        .expect("fine model");
     let (ec, ef) = (coarse.curves(), fine.curves());
     let t0 = coarse.dp.t0;
     assert!((ec.durations[0] / t0 - 1.0).abs() < 1e-12);
@@ -594,13 +598,14 @@ fn default_grid_matches_a_high_resolution_run() {
         worst.1
     );
     // The refinement runs matter: the single run alone is more than 1 % off just above T0.
-    let single = OperationScaling::new(
+    let single = OperationScaling::with_method(
         &c,
         op,
         DpGrid {
             refine: 0,
             ..DpGrid::default()
         },
+        cellc::model::EnergyMethod::Dp,
     )
     .expect("single run")
     .curves();

@@ -409,7 +409,10 @@ impl OperationScaling {
     /// holds still at the end pose).
     pub fn exact_motion(&self, duration: f64) -> Result<(ExactModel, CurvePoint), ScalingError> {
         let (m, pts) = self.exact_points()?;
-        let p = Barrier::new(&m).at_most(duration, &pts)?;
+        let ts: Vec<f64> = pts.iter().map(|p| p.duration).collect();
+        let es: Vec<f64> = pts.iter().map(|p| p.energy).collect();
+        let motion = motion_at(&ts, &es, self.holding_powers().1, duration);
+        let p = Barrier::new(&m).at_most(motion, &pts)?;
         Ok((m, p))
     }
 

@@ -74,7 +74,7 @@ pub struct CurvePoint {
     /// The same point's centre at the larger barrier parameter of clipped energies (where the
     /// next point starts).
     smooth: Vec<f64>,
-    /// d smooth / d ln λ there (empty where unknown): the next point's predictor.
+    /// d smooth / d λ there (empty where unknown): the next point's predictor.
     tangent: Vec<f64>,
 }
 
@@ -119,6 +119,9 @@ pub struct Barrier<'m> {
     active: Vec<bool>,
     step: Vec<f64>,
     ldl: (Vec<f64>, Vec<f64>),
+    /// A centring stops once its duration passes this (beyond T*, where a price λ < 0 can
+    /// drive the duration without bound; [`creep`](Self::creep)).
+    cap: f64,
     /// Newton steps taken.
     pub newton_steps: usize,
     /// Halvings in the line search.
@@ -141,6 +144,9 @@ const MU_CLIPPED: f64 = 1e-6;
 const MU_STEP: f64 = 0.1;
 /// First centring of a sweep (from β = c·β_max).
 const MU_START: f64 = 1e-5;
+/// The slopes of the points beyond T*, as fractions of the end pose's holding power
+/// ([`Barrier::creep`]).
+const CREEP_SLOPES: [f64; 8] = [0.01, 0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9];
 /// λ between the sweep's first points.
 const LAMBDA_STEP: f64 = 0.35;
 /// Newton steps per centring at most.
@@ -163,6 +169,7 @@ impl<'m> Barrier<'m> {
             active: Vec::new(),
             step: Vec::new(),
             ldl: (Vec::new(), Vec::new()),
+            cap: f64::INFINITY,
             newton_steps: 0,
             backtracks: 0,
         }
@@ -440,6 +447,9 @@ impl<'m> Barrier<'m> {
                 let ok = self.eval(&trial_beta, w, &mut val, &mut dur);
                 if ok && val.f <= self.cur.f - 1e-4 * alpha * dec {
                     beta.copy_from_slice(&trial_beta);
+                    if dur.f > self.cap {
+                        return Ok(());
+                    }
                     break;
                 }
                 alpha *= 0.5;
@@ -480,7 +490,7 @@ impl<'m> Barrier<'m> {
         let (smooth, tangent) = match self.m.regen {
             Regeneration::Full => {
                 self.solve_at(&mut beta, lambda, self.mu_final())?;
-                (beta.clone(), self.tangent(lambda))
+                (beta.clone(), self.tangent())
             }
             _ => {
                 let w = Weights {
@@ -488,8 +498,12 @@ impl<'m> Barrier<'m> {
                     lambda,
                 };
                 self.center(&mut beta, w, CENTRE_TOL * MU_CLIPPED * self.scale)?;
-                let out = (beta.clone(), self.tangent(lambda));
-                self.solve_at(&mut beta, lambda, MU_CLIPPED * MU_STEP)?;
+                let out = (beta.clone(), self.tangent());
+                self.solve_at(
+                    &mut beta,
+                    lambda,
+                    (MU_CLIPPED * MU_STEP).max(self.mu_final()),
+                )?;
                 out
             }
         };
@@ -503,28 +517,34 @@ impl<'m> Barrier<'m> {
         })
     }
 
-    /// d β / d ln λ at the centre just found (its factorisation is the last one): the
-    /// stationarity `∇E_μ + λ ∇T = 0` differentiated, `H dβ = −λ ∇T d ln λ`.
-    fn tangent(&mut self, lambda: f64) -> Vec<f64> {
+    /// d β / d λ at the centre just found (its factorisation is the last one): the
+    /// stationarity `∇E_μ + λ ∇T = 0` differentiated, `H dβ = −∇T dλ`.
+    fn tangent(&mut self) -> Vec<f64> {
         let mut z = self.t_cur.g.clone();
-        if z.len() != self.ldl.0.len() || lambda <= 0.0 {
+        if z.len() != self.ldl.0.len() {
             return Vec::new();
         }
         solve_ldl(&self.ldl, &mut z);
-        z.iter_mut().for_each(|v| *v *= -lambda);
+        z.iter_mut().for_each(|v| *v = -*v);
         z
     }
 
     /// Where the point at λ starts from neighbour `p`: its smooth centre moved along its
-    /// tangent (Euler predictor in ln λ), shortened until strictly feasible.
+    /// tangent (Euler predictor, in ln λ between positive prices, else in λ), shortened until
+    /// strictly feasible.
     fn start_from(&self, p: &CurvePoint, lambda: f64) -> Vec<f64> {
         let lp = -p.slope;
-        if p.tangent.len() != p.smooth.len() || !(lp > 0.0 && lambda > 0.0) {
+        if p.tangent.len() != p.smooth.len() || !lp.is_finite() {
             return p.smooth.clone();
         }
         let w = Weights { mu: 1.0, lambda };
         let (mut a, mut b) = (Value::default(), Value::default());
-        let mut k = (lambda / lp).ln();
+        // dβ = (dβ/dλ) λ d ln λ
+        let mut k = if lp > 0.0 && lambda > 0.0 {
+            lp * (lambda / lp).ln()
+        } else {
+            lambda - lp
+        };
         for _ in 0..4 {
             let x: Vec<f64> = p
                 .smooth
@@ -574,34 +594,39 @@ impl<'m> Barrier<'m> {
         let Some(hi) = curve.get(i) else {
             return Ok(lo.clone());
         };
-        if (limit - lo.duration) <= 1e-7 * limit || !(hi.slope.is_finite() && lo.slope < 0.0) {
+        if (limit - lo.duration) <= 1e-7 * limit || !(hi.slope.is_finite() && lo.slope.is_finite())
+        {
             return Ok(lo.clone());
         }
         // Bracket: `short` has duration ≤ limit (larger λ), `long` beyond it.
         let (mut short, mut long) = (lo.clone(), hi.clone());
-        let key = |p: &CurvePoint| (-p.slope).max(1e-300).ln();
         let mut side = 0i8;
         for _ in 0..60 {
             let (fs, fl) = (short.duration - limit, long.duration - limit);
-            let (ks, kl) = (key(&short), key(&long));
             // Illinois: halve the stale end's weight when one end repeats.
             let (ws, wl) = match side {
                 1 => (0.5, 1.0),
                 -1 => (1.0, 0.5),
                 _ => (1.0, 1.0),
             };
-            let k = if long.slope < 0.0 {
-                (ks * fl * wl - kl * fs * ws) / (fl * wl - fs * ws)
+            let falsi = |ks: f64, kl: f64| (ks * fl * wl - kl * fs * ws) / (fl * wl - fs * ws);
+            let (ls, ll) = (-short.slope, -long.slope);
+            // In log λ where both prices are positive; in λ beyond T* (λ ≤ 0); halving
+            // towards T* from a positive price.
+            let lambda = if ls <= 0.0 {
+                falsi(ls, ll)
+            } else if ll > 0.0 {
+                falsi(ls.ln(), ll.ln()).exp()
             } else {
-                ks - std::f64::consts::LN_2
+                0.5 * ls
             };
             let near = if limit - short.duration < long.duration - limit {
                 &short
             } else {
                 &long
             };
-            let from = self.start_from(near, k.exp());
-            let p = self.point_at(&from, k.exp())?;
+            let from = self.start_from(near, lambda);
+            let p = self.point_at(&from, lambda)?;
             if p.duration <= limit {
                 short = p;
                 side = if side == -1 { 1 } else { -1 };
@@ -675,8 +700,45 @@ impl<'m> Barrier<'m> {
             let p = self.point_at(&from, lambda)?;
             pts.push(p);
         }
+        self.creep(&mut pts, top)?;
         self.refine(&mut pts, opts)?;
         Ok(pts)
+    }
+
+    /// Beyond T* (λ = 0), slower motions cost more, but can still cost less than finishing at
+    /// T* and holding still at the end pose, where the path passes poses that are cheaper to
+    /// hold. A price of time λ < 0 rewards duration: the minimiser of `E + λ T` is then a
+    /// (local: the objective is no longer convex, and the duration's curvature is left out of
+    /// the Newton system) least-energy profile of its own duration, with dE/dt_f = −λ > 0.
+    /// Slopes up to the end pose's holding power matter; beyond it holding still is cheaper.
+    fn creep(&mut self, pts: &mut Vec<CurvePoint>, top: f64) -> Result<(), ExactError> {
+        let hold = self.m.hold.1;
+        let Some(last) = pts.last() else {
+            return Ok(());
+        };
+        if !(hold > 0.0 && last.slope == 0.0 && last.duration < top) {
+            return Ok(());
+        }
+        self.cap = top;
+        for frac in CREEP_SLOPES {
+            let Some(last) = pts.last() else { break };
+            let lambda = -frac * hold;
+            let from = self.start_from(last, lambda);
+            let p = match self.point_at(&from, lambda) {
+                Ok(p) => p,
+                Err(e) => {
+                    self.cap = f64::INFINITY;
+                    return Err(e);
+                }
+            };
+            // Past stretch·T0 (the function then holds from the last point) or not longer.
+            if p.duration >= top || p.duration <= last.duration {
+                break;
+            }
+            pts.push(p);
+        }
+        self.cap = f64::INFINITY;
+        Ok(())
     }
 
     /// Inserts points between neighbours whose chord is farther than the tolerance from their
@@ -698,8 +760,12 @@ impl<'m> Barrier<'m> {
                 0.0
             };
             let tol = opts.tolerance * b.energy.abs().max(1e-9);
-            if !settled[i] && gap > tol && la > 0.0 {
-                let lambda = if lb > 0.0 { (la * lb).sqrt() } else { 0.5 * la };
+            if !settled[i] && gap > tol {
+                let lambda = if lb > 0.0 {
+                    (la * lb).sqrt()
+                } else {
+                    0.5 * (la + lb)
+                };
                 let from = self.start_from(a, lambda);
                 let p = self.point_at(&from, lambda)?;
                 if p.duration > a.duration && p.duration < b.duration {
