@@ -196,7 +196,7 @@ $(sed -n '/^robot /,$p' "$TMP/solve.txt" | grep -v '^wrote ')
 The sample operation is \`$OP\`, the longest of the cell ($t0_op s time-optimal; the time-optimal
 durations of all operations range from $t0_range). Its power profile at T0, 1.75·T0 and 2.75·T0
 under dynamic scaling (paper Fig. 3: dotted the time-optimal, solid and dashed the stretched
-ones); \`DP\` is the energy the dynamic program predicts, \`recomputed\` the energy of the traced
+ones); \`predicted\` is the energy function's value (the exact method, the default), \`recomputed\` the energy of the traced
 trajectory at the controller rate through inverse dynamics:
 
 \`\`\`text
@@ -333,13 +333,13 @@ Wall time of each stage in this run ($machine; the sweep solves $((3 * $(grep -c
 
 | stage | paper (MATLAB, 2.66 GHz Core2 Quad) | cellc |
 |---|---|---|
-| energy functions, DP ($n_ops operations; N_τ/N_ν/N_t below) | about 40 s per operation (N_τ = 30, N_ν = 50, N_t = 186) | $(secs energy) s for all, $dp_per_op s per operation (\`cellc energy\`, the cell's grid with refinement runs) |
-| schedule at 110 % (minimum cycle, DP, MILP, check) | most subproblems < 10 s each, 44 to 1280 of them | $(secs solve) s (\`cellc solve\`, energy functions included) |
+| energy functions (paper: DP; cellc: the exact method, the default; $n_ops operations) | about 40 s per operation (N_τ = 30, N_ν = 50, N_t = 186) | $(secs energy) s for all, $dp_per_op s per operation (\`cellc energy\`) |
+| schedule at 110 % (minimum cycle, energy functions, MILP, check) | most subproblems < 10 s each, 44 to 1280 of them | $(secs solve) s (\`cellc solve\`, energy functions included) |
 | sweep, 3 scalings | not given | $(secs sweep) s (\`cellc sweep\`) |
 | DP accuracy study | not given | $(secs study) s (\`cellc study\`) |
 | exact optima (SOCP) at the breakpoints and 4 durations | none | $(secs exact) s |
 
-The DP grid: $(sed -n 's/^DP grid: //p' "$TMP/curves.txt").
+The energy functions: $(sed -n 's/^\(DP grid\|exact method\): //p' "$TMP/curves.txt").
 
 ## The same cell at a low programmed speed
 

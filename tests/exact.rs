@@ -580,3 +580,51 @@ fn energy_method_from_the_cell_and_the_command_line() {
         "{err}"
     );
 }
+
+/// Beyond T* the exact method follows slower motions where the path passes poses that are
+/// cheaper to hold than its end (puma.lift, `bus`: T* ≈ 1.5·T0, the end pose holds at 10.5 W,
+/// the start at 6.2 W): at 2.5·T0 its value is well below finishing at T* and holding still,
+/// not above the DP's (which creeps too) by more than 0.2 %, and the exported motion takes the
+/// whole 2.5·T0 and recomputes to its energy.
+#[test]
+fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
+    use cellc::scaling::trace::{Strategy, trace};
+    let cell = load("tests/cells/exact-paths.cell");
+    let id = op(&cell, "puma.lift");
+    let s = OperationScaling::new(&cell, id, cell.settings.dp).expect("op");
+    let (_, pts) = s.exact_points().expect("points");
+    let star = pts
+        .iter()
+        .find(|p| p.slope == 0.0)
+        .expect("T* within the range");
+    let creep = pts.iter().filter(|p| p.slope > 0.0).count();
+    assert!(creep >= 3, "{creep} points beyond T*");
+    let hold = s.holding_powers().1;
+    let tf = 2.5 * s.dp.t0;
+    let c = s.try_curves().expect("curves");
+    let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+    let finish = star.energy + hold * (tf - star.duration);
+    assert!(
+        e < 0.95 * finish,
+        "{e} J against {finish} J finishing at T* and holding"
+    );
+    let dp =
+        OperationScaling::with_method(&cell, id, cell.settings.dp, cellc::model::EnergyMethod::Dp)
+            .expect("op")
+            .curves();
+    let d = cellc::scaling::interp_at(&dp.durations, &dp.dynamic, tf);
+    assert!(e <= d * (1.0 + 2e-3), "exact method {e} J, DP {d} J");
+    let tr = trace(&s, tf, Strategy::Dynamic, 0.25e-3).expect("trace");
+    let motion = tr.profile.as_ref().expect("profile").duration;
+    assert!(
+        (motion - tf).abs() < 1e-6 * tf,
+        "the motion lasts {motion} s of {tf} s"
+    );
+    assert!(
+        tr.rel_diff.abs() < 2e-3,
+        "{} J vs {} J",
+        tr.dp_energy,
+        tr.energy
+    );
+    assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
+}

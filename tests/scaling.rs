@@ -453,6 +453,8 @@ fn cli_energy_json_and_plot() {
         "--op",
         "puma.carry",
         "--json",
+        "--method",
+        "dp",
         "--n-t",
         "101",
         "--plot",
@@ -496,6 +498,8 @@ fn cli_energy_json_and_plot() {
         "--op",
         "puma.carry",
         "--json",
+        "--method",
+        "dp",
         "--n-t",
         "101",
     ]);

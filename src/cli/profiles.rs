@@ -103,7 +103,7 @@ fn table(name: &str, t0: f64, profiles: &[Profile]) -> String {
     let _ = writeln!(
         s,
         "  {:>6} {:>9} {:>12} {:>14} {:>8} {:>11}",
-        "t_f/T0", "t_f [s]", "DP [J]", "recomputed [J]", "diff", "peak [W]"
+        "t_f/T0", "t_f [s]", "predicted [J]", "recomputed [J]", "diff", "peak [W]"
     );
     for p in profiles {
         let t = &p.traced;

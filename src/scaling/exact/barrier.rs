@@ -23,11 +23,16 @@
 //!   saving energy), refined until the chord between neighbours is within
 //!   [`CurveOptions::tolerance`] of their tangents (the convex curve lies in between). The
 //!   optimum at one duration is the point whose λ gives that duration (regula falsi in log λ).
+//!   Beyond T*, prices λ < 0 give the slower motions that can beat finishing and holding still
+//!   ([`Barrier::creep`]; local optima: the objective is no longer convex there).
 //! - Each point starts from its neighbour's centre moved along the tangent dβ/d ln λ (one more
 //!   solve with the last factorisation). Clipped energies have kinks smoothed over μ: their
 //!   points are centred at μ = 1e-6 (relative to the energy) first, then at 1e-7; `full` goes
 //!   straight to 1e-9. Newton steps use [`scalar::D2`] (value, gradient and
-//!   Hessian in a segment's two β), the line search plain values, through one code path.
+//!   Hessian in a segment's two β), the line search plain values, through one code path. A
+//!   node's integrand is one polynomial in (u, √β) ([`scalar::NodePoly`], summed over the
+//!   joints where the energy clips the sum), and the logarithms are summed as products
+//!   ([`scalar::LogSum`]): together 40 % off a Newton step on the case study.
 //! - Viscous friction makes a node's energy non-convex in β: each term's 2×2 Hessian is
 //!   projected onto the positive semidefinite cone, so the Newton direction still descends, and
 //!   the method converges to a local optimum (as the Clarabel solver's majorise–minimise does).
