@@ -607,7 +607,17 @@ impl<'m> Barrier<'m> {
         let (mut short, mut long) = (lo.clone(), hi.clone());
         let mut side = 0i8;
         for _ in 0..60 {
-            let (fs, fl) = (short.duration - limit, long.duration - limit);
+            // Beyond T* the duration has a pole in λ (at minus the least holding power along
+            // the path): there the reciprocal duration is the smoother function to interpolate.
+            let creeping = short.slope >= 0.0;
+            let f = |p: &CurvePoint| {
+                if creeping {
+                    1.0 / limit - 1.0 / p.duration
+                } else {
+                    p.duration - limit
+                }
+            };
+            let (fs, fl) = (f(&short), f(&long));
             // Illinois: halve the stale end's weight when one end repeats.
             let (ws, wl) = match side {
                 1 => (0.5, 1.0),
@@ -725,24 +735,33 @@ impl<'m> Barrier<'m> {
             return Ok(());
         }
         self.cap = top;
+        let swept = self.creep_sweep(pts, hold, top);
+        self.cap = f64::INFINITY;
+        swept
+    }
+
+    /// The points of [`creep`](Self::creep), with the cap at `top` set.
+    fn creep_sweep(
+        &mut self,
+        pts: &mut Vec<CurvePoint>,
+        hold: f64,
+        top: f64,
+    ) -> Result<(), ExactError> {
         for frac in CREEP_SLOPES {
-            let Some(last) = pts.last() else { break };
+            let Some(last) = pts.last() else {
+                break;
+            };
             let lambda = -frac * hold;
             let from = self.start_from(last, lambda);
-            let p = match self.point_at(&from, lambda) {
-                Ok(p) => p,
-                Err(e) => {
-                    self.cap = f64::INFINITY;
-                    return Err(e);
-                }
-            };
-            // Past stretch·T0 (the function then holds from the last point) or not longer.
+            let p = self.point_at(&from, lambda)?;
+            // Past stretch·T0 (the function then holds from the last point: regula falsi up to
+            // stretch·T0 costs more than the whole sweep where the duration runs away) or not
+            // longer.
             if p.duration >= top || p.duration <= last.duration {
                 break;
             }
             pts.push(p);
         }
-        self.cap = f64::INFINITY;
         Ok(())
     }
 
