@@ -628,3 +628,38 @@ fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
     );
     assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
 }
+
+/// Where the start pose holds cheaper than the end pose (r4.out of the four-robot cell: 50.7
+/// W against 60.4 W), a long duration is cheapest waiting at the start first: at 4·T0 the
+/// exact method's value is not above the DP's (whose slow motions wait near the start), the
+/// exported trajectory waits, takes the whole duration and recomputes to its energy.
+#[test]
+fn long_motions_wait_at_the_start_where_it_holds_cheaper() {
+    use cellc::scaling::trace::{Strategy, trace};
+    let cell = load("examples/four-robot-cell.cell");
+    let id = op(&cell, "r4.out");
+    let s = OperationScaling::new(&cell, id, cell.settings.dp).expect("op");
+    let (start, end) = s.holding_powers();
+    assert!(start < end, "{start} W at the start, {end} W at the end");
+    let tf = 4.0 * s.dp.t0;
+    let c = s.try_curves().expect("curves");
+    let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+    let dp =
+        OperationScaling::with_method(&cell, id, cell.settings.dp, cellc::model::EnergyMethod::Dp)
+            .expect("op")
+            .curves();
+    let d = cellc::scaling::interp_at(&dp.durations, &dp.dynamic, tf);
+    assert!(e <= d * (1.0 + 1e-3), "exact method {e} J, DP {d} J");
+    let tr = trace(&s, tf, Strategy::Dynamic, 1e-3).expect("trace");
+    let p = tr.profile.as_ref().expect("profile");
+    assert!(p.wait > 0.5 * s.dp.t0, "waits {} s", p.wait);
+    assert!((tr.duration - tf).abs() < 1e-9 * tf);
+    assert!((p.wait + p.duration - tf).abs() < 1e-6 * tf);
+    assert!(
+        tr.rel_diff.abs() < 2e-3,
+        "{} J vs {} J",
+        tr.dp_energy,
+        tr.energy
+    );
+    assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
+}

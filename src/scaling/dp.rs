@@ -1712,6 +1712,9 @@ pub struct NuProfile {
     pub u: Vec<f64>,
     /// Duration Σ h, s.
     pub duration: f64,
+    /// Time held still at the start pose before the motion, s (0 but where the exact method's
+    /// function waits there, the start pose holding cheaper than the end pose).
+    pub wait: f64,
     /// E*(t_f) from the DP's value function (interpolated in t), J.
     pub dp_energy: f64,
     /// Sum of the step costs along the traced path, J.
@@ -1944,6 +1947,7 @@ fn profile_from_nodes(
         t: vec![0.0],
         u: Vec::with_capacity(n_tau),
         duration: 0.0,
+        wait: 0.0,
         dp_energy,
         path_energy: 0.0,
     };
@@ -1999,6 +2003,7 @@ impl DpModel {
             t: (0..=n_tau).map(|k| k as f64 * h).collect(),
             u: vec![0.0; n_tau],
             duration: n_tau as f64 * h,
+            wait: 0.0,
             dp_energy: e,
             path_energy: e,
         }

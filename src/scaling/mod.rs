@@ -341,6 +341,14 @@ impl OperationScaling {
         (motion, m, data, hold)
     }
 
+    /// What the exact method's function pays for the time a motion leaves: holding still at
+    /// the start pose first or at the end pose after, whichever is cheaper, W
+    /// ([`trace::trace`] waits at the start where that is the start pose).
+    pub fn idle_power(&self) -> f64 {
+        let (start, end) = self.holding_powers();
+        start.min(end)
+    }
+
     /// Holding power at the reference's start and end poses, W.
     pub fn holding_powers(&self) -> (f64, f64) {
         let dof = self.robot.dof();
@@ -364,7 +372,8 @@ impl OperationScaling {
 
     /// The energy functions by [`method`](Self::method): [`curves`](Self::curves) for the DP;
     /// for the exact method its points ([`exact_points`](Self::exact_points)), then the last
-    /// motion and holding still at the end pose up to stretch·T0.
+    /// motion and holding still up to stretch·T0, and at every duration the least of the
+    /// motion there and a shorter one with the rest held still ([`idle_power`](Self::idle_power)).
     pub fn try_curves(&self) -> Result<EnergyCurves, ScalingError> {
         if self.method == EnergyMethod::Dp {
             return Ok(self.curves());
@@ -373,7 +382,7 @@ impl OperationScaling {
         let mut durations: Vec<f64> = pts.iter().map(|p| p.duration).collect();
         let mut dynamic: Vec<f64> = pts.iter().map(|p| p.energy).collect();
         let top = self.dp.grid.stretch * self.dp.t0;
-        let hold = self.holding_powers().1;
+        let hold = self.idle_power();
         if let (Some(&t), Some(&e)) = (durations.last(), dynamic.last())
             && t < top * (1.0 - 1e-12)
         {
@@ -405,13 +414,14 @@ impl OperationScaling {
     }
 
     /// The exact method's motion for duration `duration`: the optimum with duration at most
-    /// `duration` (shorter only where slowing down stops saving energy; the trajectory then
-    /// holds still at the end pose).
+    /// `duration` (shorter only where that and holding still for the rest is cheaper,
+    /// [`idle_power`](Self::idle_power); the trajectory then holds still, at the start first or
+    /// at the end after).
     pub fn exact_motion(&self, duration: f64) -> Result<(ExactModel, CurvePoint), ScalingError> {
         let (m, pts) = self.exact_points()?;
         let ts: Vec<f64> = pts.iter().map(|p| p.duration).collect();
         let es: Vec<f64> = pts.iter().map(|p| p.energy).collect();
-        let motion = motion_at(&ts, &es, self.holding_powers().1, duration);
+        let motion = motion_at(&ts, &es, self.idle_power(), duration);
         let p = Barrier::new(&m).at_most(motion, &pts)?;
         Ok((m, p))
     }

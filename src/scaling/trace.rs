@@ -72,14 +72,16 @@ fn exact_profile(s: &OperationScaling, duration: f64) -> Result<(NuProfile, f64)
     }
     let (m, p) = s.exact_motion(duration)?;
     let timing = p.timing(&m);
-    let hold = s.holding_powers().1;
-    let energy = p.energy + hold * (duration - p.duration).max(0.0);
+    let (start, end) = s.holding_powers();
+    let idle = (duration - p.duration).max(0.0);
+    let energy = p.energy + start.min(end) * idle;
     let profile = NuProfile {
         tau: timing.tau,
         nu: timing.nu,
         t: timing.t,
         u: timing.u,
         duration: p.duration,
+        wait: if start < end { idle } else { 0.0 },
         dp_energy: p.energy,
         path_energy: p.energy,
     };
@@ -121,9 +123,10 @@ pub fn trace(
     };
     let timing = profile.timing();
     let dof = s.robot.dof();
-    // A motion that ends early holds still at its end pose up to the requested duration.
+    // A motion that ends early holds still at its end pose up to the requested duration (or
+    // waits at its start pose first, `profile.wait`).
     let total = match strategy {
-        Strategy::Dynamic => duration.max(profile.duration),
+        Strategy::Dynamic => duration.max(profile.wait + profile.duration),
         Strategy::Linear => profile.duration,
     };
     let times = ticks(total, period);
@@ -131,8 +134,10 @@ pub fn trace(
     let mut taus = Vec::with_capacity(times.len());
     let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
     for &t in &times {
-        let (tau, nu, u) = if t < profile.duration {
-            timing.at(t)
+        let (tau, nu, u) = if t < profile.wait {
+            (0.0, 0.0, 0.0)
+        } else if t - profile.wait < profile.duration {
+            timing.at(t - profile.wait)
         } else {
             (s.reference.t0, 0.0, 0.0)
         };

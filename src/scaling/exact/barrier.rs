@@ -152,6 +152,9 @@ const MU_START: f64 = 1e-5;
 /// The slopes of the points beyond T*, as fractions of the end pose's holding power
 /// ([`Barrier::creep`]).
 const CREEP_SLOPES: [f64; 8] = [0.01, 0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9];
+/// The least β a point beyond T* may have (its motions measured within 0.02 % of RNEA down to
+/// β = 0.05 on the test paths and the four-robot cell's r4.out).
+const CREEP_BETA_FLOOR: f64 = 1e-2;
 /// λ between the sweep's first points.
 const LAMBDA_STEP: f64 = 0.35;
 /// Newton steps per centring at most.
@@ -757,7 +760,11 @@ impl<'m> Barrier<'m> {
             // Past stretch·T0 (the function then holds from the last point: regula falsi up to
             // stretch·T0 costs more than the whole sweep where the duration runs away) or not
             // longer.
-            if p.duration >= top || p.duration <= last.duration {
+            // A profile that all but stops somewhere dwells there, which the model's two-point
+            // quadrature of 1/√β does not resolve (+0.5 % against RNEA at β = 1e-12, −0.16 % at
+            // 2e-3): such motions are left to waiting at the start or holding at the end.
+            let dwells = p.beta.iter().any(|&b| b < CREEP_BETA_FLOOR);
+            if p.duration >= top || p.duration <= last.duration || dwells {
                 break;
             }
             pts.push(p);
