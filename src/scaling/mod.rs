@@ -389,8 +389,15 @@ impl OperationScaling {
             durations.push(top);
             dynamic.push(e + hold * (top - t));
         }
-        let (dynamic, _) = finish_then_hold(&durations, &dynamic, hold);
-        Ok(self.curves_from(durations, dynamic))
+        // The points' chord, also on a grid for the baselines: linear scaling's energy is
+        // exact at every duration, and its own curve needs more points than the exact one.
+        let grid = with_baseline_grid(&durations, self.dp.t0, top);
+        let chord: Vec<f64> = grid
+            .iter()
+            .map(|&t| interp_at(&durations, &dynamic, t))
+            .collect();
+        let (dynamic, _) = finish_then_hold(&grid, &chord, hold);
+        Ok(self.curves_from(grid, dynamic))
     }
 
     /// The exact method's points (`scaling::exact::barrier`) from T0 to the duration where
@@ -496,6 +503,26 @@ fn motion_at(durations: &[f64], values: &[f64], hold: f64, duration: f64) -> f64
     vs.push(interp_at(durations, values, duration));
     let (_, motion) = finish_then_hold(&ts, &vs, hold);
     motion.last().copied().unwrap_or(duration)
+}
+
+/// Points uniform in ν = T0/t_f between T0 and `top`, for the linear baseline.
+const BASELINE_POINTS: usize = 128;
+
+/// `durations` (increasing) merged with [`BASELINE_POINTS`] durations uniform in ν = T0/t_f from
+/// `t0` to `top`; a grid point within 1e-9 (relative) of a duration is left out.
+fn with_baseline_grid(durations: &[f64], t0: f64, top: f64) -> Vec<f64> {
+    let n = BASELINE_POINTS as f64;
+    let (nu0, nu1) = (1.0, t0 / top);
+    let mut all: Vec<f64> = durations.to_vec();
+    all.extend((1..BASELINE_POINTS).map(|k| t0 / (nu0 + (nu1 - nu0) * k as f64 / n)));
+    all.sort_by(f64::total_cmp);
+    let mut out: Vec<f64> = Vec::with_capacity(all.len());
+    for t in all {
+        if out.last().is_none_or(|&l| t > l * (1.0 + 1e-9)) {
+            out.push(t);
+        }
+    }
+    out
 }
 
 /// `values` at `t` on increasing `durations`, linear in between; `INFINITY` outside or next to
