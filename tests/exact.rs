@@ -581,45 +581,26 @@ fn energy_method_from_the_cell_and_the_command_line() {
     );
 }
 
-/// Beyond T* the exact method follows slower motions where the path passes poses that are
-/// cheaper to hold than its end (puma.lift, `bus`: T* ≈ 1.5·T0, the end pose holds at 10.5 W,
-/// the start at 6.2 W): at 2.5·T0 its value is well below finishing at T* and holding still,
-/// not above the DP's (which creeps too) by more than 0.2 %, and the exported motion takes the
-/// whole 2.5·T0 and recomputes to its energy.
-#[test]
-fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
-    use cellc::scaling::trace::{Strategy, trace};
-    let cell = load("tests/cells/exact-paths.cell");
-    let id = op(&cell, "puma.lift");
-    let s = OperationScaling::new(&cell, id, cell.settings.dp).expect("op");
-    let (_, pts) = s.exact_points().expect("points");
-    let star = pts
-        .iter()
-        .find(|p| p.slope == 0.0)
-        .expect("T* within the range");
-    let creep = pts.iter().filter(|p| p.slope > 0.0).count();
-    assert!(creep >= 3, "{creep} points beyond T*");
-    let hold = s.holding_powers().1;
-    let tf = 2.5 * s.dp.t0;
+/// The default (exact) scaling of `id`, its energy function at `f`·T0, and the DP's there.
+fn exact_and_dp(cell: &cellc::model::Cell, id: OpId, f: f64) -> (OperationScaling, f64, f64) {
+    let s = OperationScaling::new(cell, id, cell.settings.dp).expect("op");
+    let tf = f * s.dp.t0;
     let c = s.try_curves().expect("curves");
     let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
-    let finish = star.energy + hold * (tf - star.duration);
-    assert!(
-        e < 0.95 * finish,
-        "{e} J against {finish} J finishing at T* and holding"
-    );
-    let dp =
-        OperationScaling::with_method(&cell, id, cell.settings.dp, cellc::model::EnergyMethod::Dp)
-            .expect("op")
-            .curves();
-    let d = cellc::scaling::interp_at(&dp.durations, &dp.dynamic, tf);
-    assert!(e <= d * (1.0 + 2e-3), "exact method {e} J, DP {d} J");
-    let tr = trace(&s, tf, Strategy::Dynamic, 0.25e-3).expect("trace");
-    let motion = tr.profile.as_ref().expect("profile").duration;
-    assert!(
-        (motion - tf).abs() < 1e-6 * tf,
-        "the motion lasts {motion} s of {tf} s"
-    );
+    let dp = cellc::model::EnergyMethod::Dp;
+    let c = OperationScaling::with_method(cell, id, cell.settings.dp, dp)
+        .expect("op")
+        .curves();
+    let d = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+    (s, e, d)
+}
+
+/// The trajectory exported at `tf` takes `tf`, recomputes (RNEA) within 0.2 % of its
+/// predicted energy, and that is the energy function's `e`; returns its profile.
+fn exported_at(s: &OperationScaling, tf: f64, e: f64) -> cellc::scaling::dp::NuProfile {
+    use cellc::scaling::trace::{Strategy, trace};
+    let tr = trace(s, tf, Strategy::Dynamic, 0.5e-3).expect("trace");
+    assert!((tr.duration - tf).abs() < 1e-9 * tf);
     assert!(
         tr.rel_diff.abs() < 2e-3,
         "{} J vs {} J",
@@ -627,6 +608,39 @@ fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
         tr.energy
     );
     assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
+    tr.profile.expect("profile")
+}
+
+/// Beyond T* the exact method follows slower motions where the path passes poses that are
+/// cheaper to hold than its end (puma.lift, `bus`: T* ≈ 1.5·T0, the end pose holds at 10.5 W,
+/// the start at 6.2 W): at 2.5·T0 its value is well below finishing at T* and holding still,
+/// not above the DP's (which creeps too) by more than 0.2 %, and the exported motion takes the
+/// whole 2.5·T0 and recomputes to its energy.
+#[test]
+fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
+    let cell = load("tests/cells/exact-paths.cell");
+    let (s, e, d) = exact_and_dp(&cell, op(&cell, "puma.lift"), 2.5);
+    let (_, pts) = s.exact_points().expect("points");
+    let star = pts
+        .iter()
+        .find(|p| p.slope == 0.0)
+        .expect("T* within the range");
+    let creep = pts.iter().filter(|p| p.slope > 0.0).count();
+    assert!(creep >= 3, "{creep} points beyond T*");
+    let tf = 2.5 * s.dp.t0;
+    let finish = star.energy + s.holding_powers().1 * (tf - star.duration);
+    assert!(
+        e < 0.95 * finish,
+        "{e} J against {finish} J finishing at T* and holding"
+    );
+    assert!(e <= d * (1.0 + 2e-3), "exact method {e} J, DP {d} J");
+    let p = exported_at(&s, tf, e);
+    assert!(
+        p.wait < 1e-6 * tf && (p.duration - tf).abs() < 1e-6 * tf,
+        "the motion lasts {} s after {} s of {tf} s",
+        p.duration,
+        p.wait
+    );
 }
 
 /// Where the start pose holds cheaper than the end pose (r4.out of the four-robot cell: 50.7
@@ -635,31 +649,13 @@ fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
 /// exported trajectory waits, takes the whole duration and recomputes to its energy.
 #[test]
 fn long_motions_wait_at_the_start_where_it_holds_cheaper() {
-    use cellc::scaling::trace::{Strategy, trace};
     let cell = load("examples/four-robot-cell.cell");
-    let id = op(&cell, "r4.out");
-    let s = OperationScaling::new(&cell, id, cell.settings.dp).expect("op");
+    let (s, e, d) = exact_and_dp(&cell, op(&cell, "r4.out"), 4.0);
     let (start, end) = s.holding_powers();
     assert!(start < end, "{start} W at the start, {end} W at the end");
-    let tf = 4.0 * s.dp.t0;
-    let c = s.try_curves().expect("curves");
-    let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
-    let dp =
-        OperationScaling::with_method(&cell, id, cell.settings.dp, cellc::model::EnergyMethod::Dp)
-            .expect("op")
-            .curves();
-    let d = cellc::scaling::interp_at(&dp.durations, &dp.dynamic, tf);
     assert!(e <= d * (1.0 + 1e-3), "exact method {e} J, DP {d} J");
-    let tr = trace(&s, tf, Strategy::Dynamic, 1e-3).expect("trace");
-    let p = tr.profile.as_ref().expect("profile");
+    let tf = 4.0 * s.dp.t0;
+    let p = exported_at(&s, tf, e);
     assert!(p.wait > 0.5 * s.dp.t0, "waits {} s", p.wait);
-    assert!((tr.duration - tf).abs() < 1e-9 * tf);
     assert!((p.wait + p.duration - tf).abs() < 1e-6 * tf);
-    assert!(
-        tr.rel_diff.abs() < 2e-3,
-        "{} J vs {} J",
-        tr.dp_energy,
-        tr.energy
-    );
-    assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
 }
