@@ -364,24 +364,19 @@ impl<'m> Barrier<'m> {
                 reg *= 100.0;
                 continue;
             }
-            return self.solve_step();
+            self.step.clear();
+            self.step.extend(self.cur.g.iter().map(|g| -g));
+            solve_ldl(&self.ldl, &mut self.step);
+            let dec: f64 = -self
+                .cur
+                .g
+                .iter()
+                .zip(&self.step)
+                .map(|(a, b)| a * b)
+                .sum::<f64>();
+            return (dec.is_finite() && self.step.iter().all(|s| s.is_finite())).then_some(dec);
         }
         None
-    }
-
-    /// The step `−H⁻¹ g` of `cur`'s gradient with the factorisation at hand, and its decrement.
-    fn solve_step(&mut self) -> Option<f64> {
-        self.step.clear();
-        self.step.extend(self.cur.g.iter().map(|g| -g));
-        solve_ldl(&self.ldl, &mut self.step);
-        let dec: f64 = -self
-            .cur
-            .g
-            .iter()
-            .zip(&self.step)
-            .map(|(a, b)| a * b)
-            .sum::<f64>();
-        (dec.is_finite() && self.step.iter().all(|s| s.is_finite())).then_some(dec)
     }
 
     /// LDLᵀ of the band of `cur` plus `reg` on the diagonal.
