@@ -127,6 +127,9 @@ pub struct Barrier<'m> {
     /// A centring stops once its duration passes this (beyond T*, where a price λ < 0 can
     /// drive the duration without bound; [`creep`](Self::creep)).
     cap: f64,
+    /// Whether a clipped point's final centring goes to [`CENTRE_TOL`] (an exported optimum,
+    /// [`at_most`](Self::at_most)) rather than [`FINAL_TOL_CLIPPED`] (a point of the curve).
+    tight: bool,
     /// Newton steps taken.
     pub newton_steps: usize,
     /// Halvings in the line search.
@@ -144,6 +147,12 @@ const MU_FINAL_CLIPPED: f64 = 1e-7;
 /// barrier objective divided by μ is self-concordant, so the iterate is then that close to the
 /// centre in its own metric (Boyd & Vandenberghe §9.6, §11.5).
 const CENTRE_TOL: f64 = 10.0;
+/// The same for the final centring of a clipped point, which only sets the point's value (the
+/// next point starts from the smooth centre): the value is then within 1e3·μ = 1e-4 of the
+/// energy scale of its centre, below the 0.1 % the curve's chords are allowed, and a third of
+/// the Newton steps go (measured on the case study: values within ±0.05 % of those at 10 μ,
+/// where the chords' own placement moves them as much).
+const FINAL_TOL_CLIPPED: f64 = 1e3;
 /// Where the points of clipped modes are centred first, and the factor between centrings.
 const MU_CLIPPED: f64 = 1e-6;
 const MU_STEP: f64 = 0.1;
@@ -155,8 +164,12 @@ const CREEP_SLOPES: [f64; 8] = [0.01, 0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9];
 /// The least β a point beyond T* may have (its motions measured within 0.02 % of RNEA down to
 /// β = 0.05 on the test paths and the four-robot cell's r4.out).
 const CREEP_BETA_FLOOR: f64 = 1e-2;
-/// λ between the sweep's first points.
-const LAMBDA_STEP: f64 = 0.35;
+/// λ between the sweep's first points. Where λ is high the motion runs along its limits, and
+/// between neighbouring points the ends of each arc at a limit move by many grid points; Newton
+/// moves them by about two per step, so the work is that of the whole distance however it is
+/// split, and a dense monotone sweep saves the refinement's starts from one side (0.7 against
+/// 0.35: a third fewer Newton steps on the case study, with more points).
+const LAMBDA_STEP: f64 = 0.7;
 /// Newton steps per centring at most.
 const MAX_NEWTON: usize = 200;
 
@@ -178,6 +191,7 @@ impl<'m> Barrier<'m> {
             step: Vec::new(),
             ldl: (Vec::new(), Vec::new()),
             cap: f64::INFINITY,
+            tight: false,
             newton_steps: 0,
             backtracks: 0,
         }
@@ -404,7 +418,8 @@ impl<'m> Barrier<'m> {
     }
 
     /// Newton's method with backtracking from `beta` (strictly feasible) at weights `w`, to a
-    /// decrement of `tol` J. Limit rows enter the objective once the iterate uses 30 % of
+    /// decrement of `tol` J. Each line search starts at twice the last step's length (at most
+    /// 1): damped steps come in runs, and this halves the evaluations they cost. Limit rows enter the objective once the iterate uses 30 % of
     /// them (the others' barriers are flat there, and are only checked); the centre is found
     /// again when one passes 60 %.
     fn center(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
@@ -422,6 +437,7 @@ impl<'m> Barrier<'m> {
     fn newton(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
         let (mut trial_beta, mut val, mut dur) =
             (beta.to_vec(), Value::default(), Value::default());
+        let mut last_alpha: f64 = 0.5;
         for _ in 0..MAX_NEWTON {
             let mut cur = std::mem::take(&mut self.cur);
             let mut t_cur = std::mem::take(&mut self.t_cur);
@@ -442,13 +458,14 @@ impl<'m> Barrier<'m> {
                 return Ok(());
             }
             self.newton_steps += 1;
-            let mut alpha = 1.0;
+            let mut alpha = (2.0 * last_alpha).min(1.0);
             loop {
                 for ((t, b), s) in trial_beta.iter_mut().zip(beta.iter()).zip(&self.step) {
                     *t = b + alpha * s;
                 }
                 let ok = self.eval(&trial_beta, w, &mut val, &mut dur);
                 if ok && val.f <= self.cur.f - 1e-4 * alpha * dec {
+                    last_alpha = alpha;
                     beta.copy_from_slice(&trial_beta);
                     if dur.f > self.cap {
                         return Ok(());
@@ -475,7 +492,13 @@ impl<'m> Barrier<'m> {
                 lambda,
             };
             let last = mu <= self.mu_final() * 1.0001;
-            let tol = if last { CENTRE_TOL } else { 1e-2 } * mu * self.scale;
+            let tol = match (last, self.m.regen) {
+                (false, _) => 1e-2,
+                (true, Regeneration::Full) => CENTRE_TOL,
+                (true, _) if self.tight => CENTRE_TOL,
+                (true, _) => FINAL_TOL_CLIPPED,
+            } * mu
+                * self.scale;
             self.center(beta, w, tol)?;
             if last {
                 return Ok(());
@@ -581,6 +604,20 @@ impl<'m> Barrier<'m> {
     /// falsi in log λ between the points around it), or the curve's last point when `limit`
     /// lies beyond it.
     pub fn at_most(&mut self, limit: f64, curve: &[CurvePoint]) -> Result<CurvePoint, ExactError> {
+        // Centred as closely as `full` is: the motion it returns is exported, and must be no
+        // dearer than the chord of the curve's points (which lies above their optima).
+        self.tight = true;
+        let p = self.at_most_centred(limit, curve);
+        self.tight = false;
+        p
+    }
+
+    /// [`at_most`](Self::at_most) with the tight centring set.
+    fn at_most_centred(
+        &mut self,
+        limit: f64,
+        curve: &[CurvePoint],
+    ) -> Result<CurvePoint, ExactError> {
         let t0 = self.m.t0;
         if !(limit.is_finite() && limit >= t0 * (1.0 - 1e-12)) {
             return Err(ExactError::Infeasible { duration: limit });
