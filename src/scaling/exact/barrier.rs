@@ -418,8 +418,7 @@ impl<'m> Barrier<'m> {
     }
 
     /// Newton's method with backtracking from `beta` (strictly feasible) at weights `w`, to a
-    /// decrement of `tol` J. Each line search starts at twice the last step's length (at most
-    /// 1): damped steps come in runs, and this halves the evaluations they cost. Limit rows enter the objective once the iterate uses 30 % of
+    /// decrement of `tol` J. Limit rows enter the objective once the iterate uses 30 % of
     /// them (the others' barriers are flat there, and are only checked); the centre is found
     /// again when one passes 60 %.
     fn center(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
@@ -433,7 +432,9 @@ impl<'m> Barrier<'m> {
         Ok(())
     }
 
-    /// The Newton iterations of [`center`](Self::center) with the rows active now.
+    /// The Newton iterations of [`center`](Self::center) with the rows active now. Each line
+    /// search starts at twice the last step's length (at most 1): damped steps come in runs,
+    /// and this halves the evaluations they cost.
     fn newton(&mut self, beta: &mut [f64], w: Weights, tol: f64) -> Result<(), ExactError> {
         let (mut trial_beta, mut val, mut dur) =
             (beta.to_vec(), Value::default(), Value::default());
@@ -492,11 +493,12 @@ impl<'m> Barrier<'m> {
                 lambda,
             };
             let last = mu <= self.mu_final() * 1.0001;
-            let tol = match (last, self.m.regen) {
-                (false, _) => 1e-2,
-                (true, Regeneration::Full) => CENTRE_TOL,
-                (true, _) if self.tight => CENTRE_TOL,
-                (true, _) => FINAL_TOL_CLIPPED,
+            let tol = if !last {
+                1e-2
+            } else if self.tight || self.m.regen == Regeneration::Full {
+                CENTRE_TOL
+            } else {
+                FINAL_TOL_CLIPPED
             } * mu
                 * self.scale;
             self.center(beta, w, tol)?;
