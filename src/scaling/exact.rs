@@ -9,8 +9,9 @@
 //!
 //! Formulation (path coordinate τ ∈ [0, T0], ν = dτ/dt, β = ν², u = d²τ/dt² = dβ/dτ / 2):
 //! - A τ grid that contains every breakpoint of the reference ([`crate::trajectory::Reference::breakpoints`]),
-//!   the DP's step boundaries kT0/N_τ (so every DP profile is a point of this problem), and at
-//!   least `segments` uniform points. β is a variable at each grid point and linear in τ in
+//!   the DP's step boundaries kT0/N_τ (so every DP profile is a point of this problem), and
+//!   `segments` uniform points less those within half a spacing of one of the others (so no
+//!   segment is longer than 2·T0/`segments`). β is a variable at each grid point and linear in τ in
 //!   between (u constant per segment, as in the DP), so the segment time is exactly
 //!   `h_i = 2Δτ_i/(√β_i + √β_i+1)` (eq. 13): `θ_i (r_i + r_i+1) ≥ 2Δτ_i`, `r_i² ≤ β_i`, two
 //!   rotated cones, and `Σ θ_i ≤ t_f`.
@@ -55,7 +56,8 @@ use crate::model::Regeneration;
 /// Grid and iteration settings of the exact solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExactOptions {
-    /// Uniform points added to the breakpoints and DP step boundaries.
+    /// Uniform points added to the breakpoints and DP step boundaries (those within half a
+    /// spacing of one of them are left out).
     pub segments: usize,
     /// Gauss–Legendre nodes per segment (1..=4).
     pub nodes: usize,
@@ -273,11 +275,14 @@ fn gauss(n: usize) -> (&'static [f64], &'static [f64]) {
     }
 }
 
-/// The τ grid: 0, T0, the breakpoints, the DP step boundaries and `segments` uniform points.
-/// Points closer than 2e-4·T0 are merged (a sliver that thin changes no integral measurably and
-/// would make the problem ill-conditioned: u of a segment is Δβ/(2Δτ)); a DP boundary within a
-/// fiftieth of a DP step, and a uniform point within a tenth of the uniform spacing, of a kept
-/// point are dropped.
+/// The τ grid: 0, T0, the breakpoints, the DP step boundaries and the `segments` uniform
+/// points. Points closer than 2e-4·T0 are merged (a sliver that thin changes no integral
+/// measurably and would make the problem ill-conditioned: u of a segment is Δβ/(2Δτ)); a DP
+/// boundary within a fiftieth of a DP step of a kept point is dropped, and so is a uniform
+/// point within half the uniform spacing of one: it would only cut a segment that is already
+/// short, and 360 → 250 segments takes a quarter off the case study's time
+/// (`docs/scaling.md`). Every τ is within half a spacing of a uniform point, and that point
+/// within half a spacing of a grid point, so no segment is longer than two spacings.
 fn grid(t0: f64, breakpoints: &[f64], n_tau: usize, segments: usize) -> Vec<f64> {
     let merge = |v: &mut Vec<f64>, tol: f64| {
         v.sort_by(f64::total_cmp);
@@ -316,7 +321,7 @@ fn grid(t0: f64, breakpoints: &[f64], n_tau: usize, segments: usize) -> Vec<f64>
     let spacing = t0 / segments.max(1) as f64;
     let uniform: Vec<f64> = (1..segments)
         .map(|k| k as f64 * spacing)
-        .filter(|&x| !near(&keep, x, 0.1 * spacing))
+        .filter(|&x| !near(&keep, x, 0.5 * spacing))
         .collect();
     keep.extend(uniform);
     merge(&mut keep, 1e-9 * t0);
@@ -999,5 +1004,42 @@ pub fn trace(s: &OperationScaling, sol: &ExactSolution, period: f64) -> ExactTra
         } else {
             0.0
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::grid;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The grid keeps 0, T0, every breakpoint and DP boundary (up to the merging
+        /// tolerances), is strictly increasing, and has no segment longer than two uniform
+        /// spacings.
+        #[test]
+        fn grid_keeps_its_points_and_bounds_its_gaps(
+            t0 in 0.1f64..10.0,
+            frac in prop::collection::vec(0.0f64..1.0, 0..300),
+            n_tau in 1usize..80,
+            segments in 1usize..400,
+        ) {
+            let bp: Vec<f64> = frac.iter().map(|f| f * t0).collect();
+            let g = grid(t0, &bp, n_tau, segments);
+            prop_assert_eq!(g[0], 0.0);
+            prop_assert_eq!(*g.last().unwrap(), t0);
+            let spacing = t0 / segments as f64;
+            for w in g.windows(2) {
+                prop_assert!(w[1] > w[0]);
+                prop_assert!(w[1] - w[0] <= 2.0 * spacing * (1.0 + 1e-12), "gap {} > 2·{spacing}", w[1] - w[0]);
+            }
+            let near = |x: f64, tol: f64| g.iter().any(|&y| (y - x).abs() <= tol);
+            for &x in &bp {
+                prop_assert!(near(x, 4e-4 * t0 + 1e-12), "breakpoint {x} lost");
+            }
+            for k in 1..n_tau {
+                let x = k as f64 * t0 / n_tau as f64;
+                prop_assert!(near(x, 0.02 * t0 / n_tau as f64 + 4e-4 * t0), "DP boundary {x} lost");
+            }
+        }
     }
 }
