@@ -1026,7 +1026,7 @@ mod tests {
             let bp: Vec<f64> = frac.iter().map(|f| f * t0).collect();
             let g = grid(t0, &bp, n_tau, segments);
             prop_assert_eq!(g[0], 0.0);
-            prop_assert_eq!(*g.last().unwrap(), t0);
+            prop_assert_eq!(g.last().copied(), Some(t0));
             let spacing = t0 / segments as f64;
             for w in g.windows(2) {
                 prop_assert!(w[1] > w[0]);

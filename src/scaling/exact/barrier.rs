@@ -5,8 +5,8 @@
 //! segment's end, the bounds of one β — depends on the β of at most two neighbouring grid
 //! points, so the Newton system is tridiagonal and a Newton step costs O(segments).
 //! Clarabel ([`ExactModel::solve`]) solves the same problem as a general sparse cone program
-//! with lazily added limit rows, 0.6–1.4 s per duration; here a whole energy function (50–90
-//! exact points) costs 0.04–0.35 s. No Rust crate offers a banded barrier method, hence this
+//! with lazily added limit rows, 0.4–1.7 s per duration; here a whole energy function (50–90
+//! exact points) costs 0.03–0.25 s (`docs/performance.md`). No Rust crate offers a banded barrier method, hence this
 //! module; Clarabel stays its independent check (`tests/exact.rs`).
 //!
 //! - Barrier problem (design.md, "the convex view"; Boyd & Vandenberghe ch. 11): minimise
