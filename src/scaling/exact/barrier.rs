@@ -120,6 +120,9 @@ pub struct Barrier<'m> {
     cur: Band,
     /// Duration and its gradient and Hessian at `cur`.
     t_cur: Band,
+    /// The finite limit rows, and where each end row's begin (`2·segment + end`).
+    rows: Vec<LimitRow>,
+    row_start: Vec<usize>,
     /// Limit rows in the objective (index `2·(end row · dof + joint) + kind`).
     active: Vec<bool>,
     step: Vec<f64>,
@@ -177,8 +180,11 @@ impl<'m> Barrier<'m> {
     /// A solver for `m`.
     pub fn new(m: &'m ExactModel) -> Barrier<'m> {
         let e = m.energy_of(&m.ub);
+        let (rows, row_start) = limit_rows(m);
         Barrier {
             m,
+            rows,
+            row_start,
             poly: node_polys(m),
             scale: if e.is_finite() {
                 e.abs().max(1e-3)
@@ -287,43 +293,36 @@ impl<'m> Barrier<'m> {
     /// in `self.active` (all when it is empty); the others are only checked.
     fn segment_limits<N: Num, S: Sink<N>>(&self, seg: Segment<N>, out: &mut S) -> bool {
         let (i, (b0, b1), u, mu) = (seg.i, seg.b, seg.u, seg.mu);
-        let m = self.m;
         let mut total = N::zero();
+        let all = self.active.is_empty();
         for end in 0..2 {
             let (bt, st) = if end == 0 {
                 (N::lin(b0, 1.0, 0.0), seg.sqrt.0)
             } else {
                 (N::lin(b1, 0.0, 1.0), seg.sqrt.1)
             };
-            let first = (2 * i + end) * m.dof;
-            let rows = &m.end_rows[first..first + m.dof];
-            for (j, (r, bd)) in rows.iter().zip(&m.bounds).enumerate() {
-                for (kind, lim) in [(0, bd.acceleration), (1, bd.torque)] {
-                    if !lim.is_finite() {
-                        continue;
-                    }
-                    if !self.active.is_empty() && !self.active[2 * (first + j) + kind] {
-                        if row_use(r, kind, u.val(), (bt.val(), st.val())) >= lim {
-                            return false;
-                        }
-                        continue;
-                    }
-                    let v = if kind == 0 {
-                        u.scale(r.dq).axpy(r.ddq, bt) // eq. (4)
-                    } else {
-                        u.scale(r.a).axpy(r.b, bt).axpy(r.c, st).plus(r.d) // eq. (5)
-                    };
-                    // −μ log(L − v) − μ log(L + v) = −μ log(L² − v²)
-                    let vv = v.val();
-                    let gap = lim * lim - vv * vv;
-                    if !(gap > 0.0 && vv.abs() < lim) {
+            let e = 2 * i + end;
+            let (uv, bv, sv) = (u.val(), bt.val(), st.val());
+            for row in &self.rows[self.row_start[e]..self.row_start[e + 1]] {
+                let [ka, kb, kc, kd] = row.k;
+                if !all && !self.active[row.id] {
+                    if (ka * uv + kb * bv + kc * sv + kd).abs() >= row.lim {
                         return false;
                     }
-                    let d1 = 2.0 * mu * vv / gap;
-                    let d2 = 2.0 * mu * (lim * lim + vv * vv) / (gap * gap);
-                    out.log(gap);
-                    total = total.axpy(1.0, v.chain(0.0, d1, d2));
+                    continue;
                 }
+                // eq. (4) or (5)
+                let v = u.scale(ka).axpy(kb, bt).axpy(kc, st).plus(kd);
+                // −μ log(L − v) − μ log(L + v) = −μ log(L² − v²)
+                let (vv, lim) = (v.val(), row.lim);
+                let gap = lim * lim - vv * vv;
+                if !(gap > 0.0 && vv.abs() < lim) {
+                    return false;
+                }
+                let d1 = 2.0 * mu * vv / gap;
+                let d2 = 2.0 * mu * (lim * lim + vv * vv) / (gap * gap);
+                out.log(gap);
+                total = total.axpy(1.0, v.chain(0.0, d1, d2));
             }
         }
         out.add(i, total);
@@ -345,22 +344,15 @@ impl<'m> Barrier<'m> {
             let d = m.tau[i + 1] - m.tau[i];
             let u = (beta[i + 1] - beta[i]) / (2.0 * d);
             for end in 0..2 {
-                let first = (2 * i + end) * m.dof;
-                let bt = (beta[i + end], beta[i + end].max(0.0).sqrt());
-                for (j, (r, bd)) in m.end_rows[first..first + m.dof]
-                    .iter()
-                    .zip(&m.bounds)
-                    .enumerate()
-                {
-                    for (kind, lim) in [(0, bd.acceleration), (1, bd.torque)] {
-                        let k = 2 * (first + j) + kind;
-                        if lim.is_finite()
-                            && !self.active[k]
-                            && row_use(r, kind, u, bt) > share * lim
-                        {
-                            self.active[k] = true;
-                            added = true;
-                        }
+                let e = 2 * i + end;
+                let (bv, sv) = (beta[i + end], beta[i + end].max(0.0).sqrt());
+                for row in &self.rows[self.row_start[e]..self.row_start[e + 1]] {
+                    let [ka, kb, kc, kd] = row.k;
+                    if !self.active[row.id]
+                        && (ka * u + kb * bv + kc * sv + kd).abs() > share * row.lim
+                    {
+                        self.active[row.id] = true;
+                        added = true;
                     }
                 }
             }
@@ -872,13 +864,38 @@ fn chord(a: &CurvePoint, b: &CurvePoint, t: f64) -> f64 {
     a.energy + (b.energy - a.energy) * (t - a.duration) / (b.duration - a.duration)
 }
 
-/// |acceleration| (`kind` 0, eq. 4) or |torque| (1, eq. 5) of end row `r` at u and (β, √β).
-fn row_use(r: &super::JointRow, kind: usize, u: f64, (beta, sqrt): (f64, f64)) -> f64 {
-    if kind == 0 {
-        (r.dq * u + r.ddq * beta).abs()
-    } else {
-        (r.a * u + r.b * beta + r.c * sqrt + r.d).abs()
+/// One finite limit at a segment's end, `|A u + B β + C √β + D| < L`: a joint's acceleration
+/// (eq. 4: `q0' u + q0'' β`) or torque (eq. 5).
+#[derive(Debug, Clone, Copy)]
+struct LimitRow {
+    /// A, B, C, D.
+    k: [f64; 4],
+    /// L.
+    lim: f64,
+    /// Its flag in [`Barrier::active`]: `2·(end row · dof + joint) + kind`.
+    id: usize,
+}
+
+/// The finite limit rows of `m`, end row by end row, and where each end row's begin.
+fn limit_rows(m: &ExactModel) -> (Vec<LimitRow>, Vec<usize>) {
+    let mut rows = Vec::new();
+    let mut start = vec![0];
+    for (e, end) in m.end_rows.chunks(m.dof).enumerate() {
+        for (j, (r, bd)) in end.iter().zip(&m.bounds).enumerate() {
+            let kinds = [
+                ([r.dq, r.ddq, 0.0, 0.0], bd.acceleration),
+                ([r.a, r.b, r.c, r.d], bd.torque),
+            ];
+            for (kind, (k, lim)) in kinds.into_iter().enumerate() {
+                if lim.is_finite() {
+                    let id = 2 * (e * m.dof + j) + kind;
+                    rows.push(LimitRow { k, lim, id });
+                }
+            }
+        }
+        start.push(rows.len());
     }
+    (rows, start)
 }
 
 /// `x ← L⁻ᵀ D⁻¹ L⁻¹ x` for the factors of [`Barrier::factor`].
