@@ -167,12 +167,21 @@ const CREEP_SLOPES: [f64; 8] = [0.01, 0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9];
 /// The least β a point beyond T* may have (its motions measured within 0.02 % of RNEA down to
 /// β = 0.05 on the test paths and the four-robot cell's r4.out).
 const CREEP_BETA_FLOOR: f64 = 1e-2;
-/// λ between the sweep's first points. Where λ is high the motion runs along its limits, and
-/// between neighbouring points the ends of each arc at a limit move by many grid points; Newton
-/// moves them by about two per step, so the work is that of the whole distance however it is
-/// split, and a dense monotone sweep saves the refinement's starts from one side (0.7 against
-/// 0.35: a third fewer Newton steps on the case study, with more points).
+/// λ between the sweep's first two points. Where λ is high the motion runs along its limits,
+/// and between neighbouring points the ends of each arc at a limit move by many grid points;
+/// Newton moves them by about two per step, so the work is that of the whole distance however
+/// it is split. A point the refinement inserts covers part of that distance again, from one
+/// side: so the sweep adapts its step in ln λ to place its points as densely as the tolerance
+/// asks and no denser ([`SWEEP_GAP`]).
 const LAMBDA_STEP: f64 = 0.7;
+/// The sweep's aim for each interval's tangent gap, as a share of the tolerance: the step in
+/// ln λ is scaled by √(aim / last gap) (the gap grows with the square of a short step), by at
+/// most [`SWEEP_GROWTH`] either way and within [`SWEEP_STEPS`]. On the case study against a fixed
+/// λ ratio of 0.7, whose intervals the refinement split two in three: 13.8k Newton steps
+/// instead of 17.9k (aims of 0.5 and 0.9: 13.8k and 15.3k).
+const SWEEP_GAP: f64 = 0.7;
+const SWEEP_GROWTH: f64 = 2.0;
+const SWEEP_STEPS: (f64, f64) = (0.05, 3.0);
 /// Newton steps per centring at most.
 const MAX_NEWTON: usize = 200;
 
@@ -728,6 +737,7 @@ impl<'m> Barrier<'m> {
         }
         let mut pts = vec![reference, first];
         let floor = 1e-7 * self.scale / m.t0;
+        let mut step = -LAMBDA_STEP.ln();
         while let Some(last) = pts.last() {
             if last.duration >= top || last.slope == 0.0 {
                 break;
@@ -736,12 +746,16 @@ impl<'m> Barrier<'m> {
             // the tolerance up to `top`, the last point (λ = 0, T*) is all that is left.
             let rest = -last.slope * (top - last.duration);
             lambda = if lambda > floor && rest > 0.1 * opts.tolerance * last.energy.abs() {
-                lambda * LAMBDA_STEP
+                lambda * (-step).exp()
             } else {
                 0.0
             };
             let from = self.start_from(last, lambda);
             let p = self.point_at(&from, lambda)?;
+            let gap = tangent_gap(last, &p) / (opts.tolerance * p.energy.abs().max(1e-9));
+            step = (step * (SWEEP_GAP / gap.max(1e-12)).sqrt())
+                .clamp(step / SWEEP_GROWTH, step * SWEEP_GROWTH)
+                .clamp(SWEEP_STEPS.0, SWEEP_STEPS.1);
             pts.push(p);
         }
         self.creep(&mut pts, top)?;
@@ -809,13 +823,7 @@ impl<'m> Barrier<'m> {
         while i + 1 < pts.len() && inserted < 400 {
             let (a, b) = (&pts[i], &pts[i + 1]);
             let (la, lb) = (-a.slope, -b.slope);
-            let gap = if la > lb && b.duration > a.duration {
-                let tx = (b.energy - a.energy + lb * b.duration - la * a.duration) / (lb - la);
-                let tx = tx.clamp(a.duration, b.duration);
-                chord(a, b, tx) - (a.energy - la * (tx - a.duration))
-            } else {
-                0.0
-            };
+            let gap = tangent_gap(a, b);
             let tol = opts.tolerance * b.energy.abs().max(1e-9);
             if !settled[i] && gap > tol {
                 let lambda = if lb > 0.0 {
@@ -856,6 +864,19 @@ fn node_polys(m: &ExactModel) -> Vec<NodePoly> {
                 sum.fold(NodePoly::default(), NodePoly::add)
             })
             .collect(),
+    }
+}
+
+/// The largest distance between the chord of neighbouring points `a` and `b` and their
+/// tangents (where they meet): by convexity, a bound on the chord's distance from the curve.
+fn tangent_gap(a: &CurvePoint, b: &CurvePoint) -> f64 {
+    let (la, lb) = (-a.slope, -b.slope);
+    if la > lb && b.duration > a.duration {
+        let tx = (b.energy - a.energy + lb * b.duration - la * a.duration) / (lb - la);
+        let tx = tx.clamp(a.duration, b.duration);
+        chord(a, b, tx) - (a.energy - la * (tx - a.duration))
+    } else {
+        0.0
     }
 }
 
