@@ -182,6 +182,9 @@ const LAMBDA_STEP: f64 = 0.7;
 const SWEEP_GAP: f64 = 0.7;
 const SWEEP_GROWTH: f64 = 2.0;
 const SWEEP_STEPS: (f64, f64) = (0.05, 3.0);
+/// The share of its limit at which an idle limit row that a line-search trial reaches enters
+/// the objective ([`Barrier::newton`]).
+const HOT_ROW: f64 = 0.9;
 /// Newton steps per centring at most.
 const MAX_NEWTON: usize = 200;
 
@@ -233,8 +236,9 @@ impl<'m> Barrier<'m> {
             }
             // −μ log(β (β_max − β)), one log
             let p2 = b * (ub - b);
-            let d1 = -w.mu * (ub - 2.0 * b) / p2;
-            let d2 = w.mu * (1.0 / (b * b) + 1.0 / ((ub - b) * (ub - b)));
+            let (ia, ib) = (1.0 / b, 1.0 / (ub - b));
+            let d1 = w.mu * (ib - ia);
+            let d2 = w.mu * (ia * ia + ib * ib);
             out.log(p2);
             let t = N::lin(b, 1.0, 0.0).chain(0.0, d1, d2);
             // A one-point term: on (p, p + 1), or (p − 1, p) at the last point.
@@ -315,8 +319,12 @@ impl<'m> Barrier<'m> {
             for row in &self.rows[self.row_start[e]..self.row_start[e + 1]] {
                 let [ka, kb, kc, kd] = row.k;
                 if !all && !self.active[row.id] {
-                    if (ka * uv + kb * bv + kc * sv + kd).abs() >= row.lim {
-                        return false;
+                    let v = (ka * uv + kb * bv + kc * sv + kd).abs();
+                    if v >= HOT_ROW * row.lim {
+                        out.hot(row.id);
+                        if v >= row.lim {
+                            return false;
+                        }
                     }
                     continue;
                 }
@@ -328,8 +336,9 @@ impl<'m> Barrier<'m> {
                 if !(gap > 0.0 && vv.abs() < lim) {
                     return false;
                 }
-                let d1 = 2.0 * mu * vv / gap;
-                let d2 = 2.0 * mu * (lim * lim + vv * vv) / (gap * gap);
+                let inv = 1.0 / gap;
+                let d1 = 2.0 * mu * vv * inv;
+                let d2 = 2.0 * mu * (lim * lim + vv * vv) * inv * inv;
                 out.log(gap);
                 total = total.axpy(1.0, v.chain(0.0, d1, d2));
             }
@@ -440,7 +449,7 @@ impl<'m> Barrier<'m> {
         let (mut trial_beta, mut val, mut dur) =
             (beta.to_vec(), Value::default(), Value::default());
         let mut last_alpha: f64 = 0.5;
-        for _ in 0..MAX_NEWTON {
+        'steps: for _ in 0..MAX_NEWTON {
             let mut cur = std::mem::take(&mut self.cur);
             let mut t_cur = std::mem::take(&mut self.t_cur);
             let ok = self.eval(beta, w, &mut cur, &mut t_cur);
@@ -466,6 +475,13 @@ impl<'m> Barrier<'m> {
                     *t = b + alpha * s;
                 }
                 let ok = self.eval(&trial_beta, w, &mut val, &mut dur);
+                if let Some(id) = val.hot {
+                    // An idle row the step takes near its limit, where no barrier holds the
+                    // iterate back (the next step could not move without crossing it): into
+                    // the objective, and the step again from β.
+                    self.active[id] = true;
+                    continue 'steps;
+                }
                 if ok && val.f <= self.cur.f - 1e-4 * alpha * dec {
                     last_alpha = alpha;
                     beta.copy_from_slice(&trial_beta);

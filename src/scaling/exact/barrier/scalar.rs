@@ -73,7 +73,8 @@ impl D2 {
     }
     fn sqrt(self) -> D2 {
         let s = self.v.sqrt();
-        self.chain(s, 0.5 / s, -0.25 / (s * self.v))
+        let inv = 1.0 / s;
+        self.chain(s, 0.5 * inv, -0.25 * inv * inv * inv)
     }
     fn recip(self) -> D2 {
         let r = 1.0 / self.v;
@@ -154,14 +155,12 @@ impl NodePoly {
 pub(super) fn clip_s(g: f64, w: f64, mu: f64) -> (f64, f64) {
     let wg = w * g;
     let r = (wg * wg + 4.0 * mu * mu).sqrt();
+    let half = 0.5 / w;
     if g >= 0.0 {
         let small = 4.0 * mu * mu / (r + wg);
-        (
-            (wg + 2.0 * mu + r) / (2.0 * w),
-            (2.0 * mu + small) / (2.0 * w),
-        )
+        ((wg + 2.0 * mu + r) * half, (2.0 * mu + small) * half)
     } else {
-        let s = (2.0 * mu + 4.0 * mu * mu / (r - wg)) / (2.0 * w);
+        let s = (2.0 * mu + 4.0 * mu * mu / (r - wg)) * half;
         (s, s - g)
     }
 }
@@ -359,6 +358,9 @@ pub(super) trait Sink<N: Num> {
     fn log(&mut self, x: f64);
     /// Adds `−μ` times the logs of [`log`](Self::log) and of the epigraphs since the reset.
     fn close_logs(&mut self, mu: f64);
+    /// Notes idle limit row `id` near its limit (kept where values alone are summed: a line
+    /// search's trial).
+    fn hot(&mut self, id: usize);
 }
 
 /// The value of the objective alone.
@@ -366,6 +368,8 @@ pub(super) trait Sink<N: Num> {
 pub(super) struct Value {
     pub(super) f: f64,
     logs: LogSum,
+    /// The first idle limit row found near its limit ([`Sink::hot`]).
+    pub(super) hot: Option<usize>,
 }
 
 impl Sink<f64> for Value {
@@ -388,6 +392,9 @@ impl Sink<f64> for Value {
     }
     fn close_logs(&mut self, mu: f64) {
         self.f -= mu * self.logs.take();
+    }
+    fn hot(&mut self, id: usize) {
+        self.hot.get_or_insert(id);
     }
 }
 
@@ -451,6 +458,8 @@ impl Sink<D2> for Band {
     fn close_logs(&mut self, mu: f64) {
         self.f -= mu * self.logs.take();
     }
+
+    fn hot(&mut self, _: usize) {}
 }
 
 #[cfg(test)]
