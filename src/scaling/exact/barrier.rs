@@ -5,8 +5,8 @@
 //! segment's end, the bounds of one β — depends on the β of at most two neighbouring grid
 //! points, so the Newton system is tridiagonal and a Newton step costs O(segments).
 //! Clarabel ([`ExactModel::solve`]) solves the same problem as a general sparse cone program
-//! with lazily added limit rows, 0.4–1.7 s per duration; here a whole energy function (50–90
-//! exact points) costs 0.03–0.25 s (`docs/performance.md`). No Rust crate offers a banded barrier method, hence this
+//! with lazily added limit rows, 0.4–1.7 s per duration; here a whole energy function (its
+//! 27–58 exact points on the test paths) costs 0.01–0.18 s (`docs/performance.md`). No Rust crate offers a banded barrier method, hence this
 //! module; Clarabel stays its independent check (`tests/exact.rs`).
 //!
 //! - Barrier problem (design.md, "the convex view"; Boyd & Vandenberghe ch. 11): minimise
@@ -19,8 +19,9 @@
 //!   minimiser has a closed form ([`scalar::clip_s`]).
 //! - Energy function (Everett's theorem): for λ ≥ 0 the minimiser of `E + λ T` is the
 //!   least-energy profile of its own duration T(λ), and −λ is dE/dT there. Sweeping λ down from
-//!   large values to 0 gives exact points of E*(t_f) from T0 to T* (where slowing down stops
-//!   saving energy), refined until the chord between neighbours is within
+//!   large values to 0 (each step in ln λ adapted to the last interval's chord–tangent gap)
+//!   gives exact points of E*(t_f) from T0 to T* (where slowing down stops saving energy),
+//!   refined until the chord between neighbours is within
 //!   [`CurveOptions::tolerance`] of their tangents (the convex curve lies in between). The
 //!   optimum at one duration is the point whose λ gives that duration (regula falsi in log λ).
 //!   Beyond T*, prices λ < 0 give the slower motions that can beat finishing and holding still
