@@ -128,6 +128,51 @@ fn exact_method_points_lie_on_the_closed_form() {
     }
 }
 
+/// Every centring of the sweep reaches its tolerance on the test paths in every mode: none
+/// ends on the line search's "no progress" or the step limit (`Barrier::stalls`). A stalled
+/// point's slope is not −λ, so the chord–tangent bounds built on it would not hold (an idle
+/// limit row left within rounding of its limit once stalled `ur.swing` under `none`, and every
+/// later point with it).
+#[test]
+fn sweeps_converge_on_the_test_paths() {
+    use cellc::scaling::exact::barrier::{Barrier, CurveOptions};
+    use rayon::prelude::*;
+    let names = [
+        "puma.sweep",
+        "puma.lift",
+        "puma.creep",
+        "puma.back",
+        "strong.heave",
+        "ur.swing",
+        "ur.back",
+    ];
+    let modes = [Regeneration::Full, Regeneration::Bus, Regeneration::None];
+    let jobs: Vec<(&str, Regeneration)> = names
+        .iter()
+        .flat_map(|&n| modes.iter().map(move |&r| (n, r)))
+        .collect();
+    let stalls: Vec<(&str, Regeneration, usize, usize)> = jobs
+        .par_iter()
+        .map(|&(name, regen)| {
+            let mut cell = load("tests/cells/exact-paths.cell");
+            cell.settings.regeneration = regen;
+            let s = OperationScaling::new(&cell, op(&cell, name), cell.settings.dp).expect("op");
+            let m = ExactModel::new(&s, &ExactOptions::default()).expect("model");
+            let mut b = Barrier::new(&m);
+            let opts = CurveOptions {
+                stretch: s.dp.grid.stretch,
+                ..CurveOptions::default()
+            };
+            let pts = b.curve(&opts).expect("curve");
+            (name, regen, b.stalls, pts.len())
+        })
+        .collect();
+    for (name, regen, n, points) in stalls {
+        assert!(points >= 10, "{name} {regen:?}: {points} points");
+        assert_eq!(n, 0, "{name} {regen:?}: {n} stalled centrings");
+    }
+}
+
 #[test]
 fn regeneration_modes_are_ordered_and_equal_without_regeneration() {
     let opts = ExactOptions::default();

@@ -138,6 +138,10 @@ pub struct Barrier<'m> {
     pub newton_steps: usize,
     /// Halvings in the line search.
     pub backtracks: usize,
+    /// Centrings that ended short of their tolerance: no descent left at rounding precision
+    /// (α < 1e-10) or [`MAX_NEWTON`] steps spent. Such a profile is still strictly feasible
+    /// and its energy its own, but it may be far from the optimum.
+    pub stalls: usize,
 }
 
 /// Final barrier parameter, relative to the energy scale: `full` (smooth, cheap) and the
@@ -213,6 +217,7 @@ impl<'m> Barrier<'m> {
             tight: false,
             newton_steps: 0,
             backtracks: 0,
+            stalls: 0,
         }
     }
 
@@ -495,10 +500,12 @@ impl<'m> Barrier<'m> {
                 self.backtracks += 1;
                 if alpha < 1e-10 {
                     // No progress at this precision: as centred as it gets.
+                    self.stalls += 1;
                     return Ok(());
                 }
             }
         }
+        self.stalls += 1;
         Ok(())
     }
 
@@ -813,7 +820,13 @@ impl<'m> Barrier<'m> {
             };
             let lambda = -frac * hold;
             let from = self.start_from(last, lambda);
+            let stalls = self.stalls;
             let p = self.point_at(&from, lambda)?;
+            // A centring that stalled (the objective is not convex here) gives a profile whose
+            // slope is not −λ: the curve holds from the last point instead.
+            if self.stalls > stalls {
+                break;
+            }
             // Past stretch·T0 (the function then holds from the last point: regula falsi up to
             // stretch·T0 costs more than the whole sweep where the duration runs away) or not
             // longer.
