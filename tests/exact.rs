@@ -15,6 +15,17 @@ const J: f64 = 0.5;
 const D: f64 = 1.0;
 const A: f64 = 2.0;
 
+/// The operations of `tests/cells/exact-paths.cell`.
+const TEST_PATHS: [&str; 7] = [
+    "puma.sweep",
+    "puma.lift",
+    "puma.creep",
+    "puma.back",
+    "strong.heave",
+    "ur.swing",
+    "ur.back",
+];
+
 fn t0() -> f64 {
     2.0 * (D / A).sqrt()
 }
@@ -137,15 +148,7 @@ fn exact_method_points_lie_on_the_closed_form() {
 fn sweeps_converge_on_the_test_paths() {
     use cellc::scaling::exact::barrier::{Barrier, CurveOptions};
     use rayon::prelude::*;
-    let names = [
-        "puma.sweep",
-        "puma.lift",
-        "puma.creep",
-        "puma.back",
-        "strong.heave",
-        "ur.swing",
-        "ur.back",
-    ];
+    let names = TEST_PATHS;
     let modes = [Regeneration::Full, Regeneration::Bus, Regeneration::None];
     let jobs: Vec<(&str, Regeneration)> = names
         .iter()
@@ -303,15 +306,7 @@ fn check_paths(regen: Regeneration, above: f64, below: f64) {
     use rayon::prelude::*;
     let mut cell = load("tests/cells/exact-paths.cell");
     cell.settings.regeneration = regen;
-    let names = [
-        "puma.sweep",
-        "puma.lift",
-        "puma.creep",
-        "puma.back",
-        "strong.heave",
-        "ur.swing",
-        "ur.back",
-    ];
+    let names = TEST_PATHS;
     let rows: Vec<(&str, Vec<Point>)> = names
         .par_iter()
         .map(|&n| (n, dp_against_exact(&cell, n)))
