@@ -6,14 +6,15 @@
 //! points, so the Newton system is tridiagonal and a Newton step costs O(segments).
 //! Clarabel ([`ExactModel::solve`]) solves the same problem as a general sparse cone program
 //! with lazily added limit rows, 0.4–1.7 s per duration; here a whole energy function (its
-//! 27–58 exact points on the test paths) costs 0.01–0.18 s (`docs/performance.md`). No Rust crate offers a banded barrier method, hence this
-//! module; Clarabel stays its independent check (`tests/exact.rs`).
+//! 27–58 exact points on the test paths) costs 0.01–0.18 s (`docs/performance.md`). No Rust
+//! crate offers a banded barrier method, hence this module; Clarabel stays its independent
+//! check (`tests/exact.rs`).
 //!
 //! - Barrier problem (design.md, "the convex view"; Boyd & Vandenberghe ch. 11): minimise
 //!   `E_μ(β) + λ T(β) − μ Σ log(slack)` over β at the grid points; the slacks are those of
 //!   `0 ≤ β ≤ β_max` and of the acceleration and torque rows at both ends of every segment
 //!   (eq. 4–5 with the segment's u; a row enters the objective once an iterate uses 30 % of
-//!   it, and is only checked before: its barrier is flat there). `full` sums the node
+//!   it or a line-search trial 90 %, and is only checked before: its barrier is flat there). `full` sums the node
 //!   energies; `bus` and `none` clip them at zero per node (per joint and node), each
 //!   `max(g, 0)` replaced by its barrier epigraph `min_s {w s − μ log(s − g) − μ log s}`, whose
 //!   minimiser has a closed form ([`scalar::clip_s`]).
