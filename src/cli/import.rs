@@ -166,11 +166,34 @@ pub struct Row {
     pub size: [usize; 3],
     /// The checker's findings (empty: valid).
     pub violations: Vec<String>,
+    /// Whether the anytime solver for large cells ran (docs/scheduling.md, "Large cyclic
+    /// cells"); else the MILP was solved whole.
+    pub anytime: bool,
+    /// When the first schedule was found, s since the run started (`null`: none); only with
+    /// `--timings` (it depends on the machine).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_schedule_s: Option<Num>,
+    /// The incumbent and the bound over the run, a point at each improvement.
+    pub trace: Vec<TraceRow>,
     /// The schedule, activity by activity (robot by robot, static activities first); empty
     /// without one.
     pub schedule: Vec<Activity>,
     #[serde(skip)]
     seconds: f64,
+}
+
+/// One point of the anytime trace in `--json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct TraceRow {
+    /// Time since the run started, s; only with `--timings` (it depends on the machine).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<Num>,
+    /// Branch-and-bound nodes so far (does not).
+    pub nodes: u64,
+    /// The incumbent's MILP objective, J (`null`: none yet).
+    pub objective_j: Num,
+    /// The best proven bound on the MILP objective, J.
+    pub bound_j: Num,
 }
 
 /// One activity of a schedule in `--json`.
@@ -251,7 +274,7 @@ pub struct Doc {
     pub instances: Vec<Row>,
 }
 
-fn row(data: &Dataset, k: usize, r: &CyclicResult) -> Row {
+fn row(data: &Dataset, k: usize, r: &CyclicResult, timings: bool) -> Row {
     let cell = &data.instances[k];
     let check = r.check.as_ref();
     Row {
@@ -273,6 +296,18 @@ fn row(data: &Dataset, k: usize, r: &CyclicResult) -> Row {
         nodes: r.nodes,
         size: [r.size.0, r.size.1, r.size.2],
         violations: check.map(|c| c.violations.clone()).unwrap_or_default(),
+        anytime: r.anytime,
+        first_schedule_s: timings.then(|| Num(r.first_schedule.unwrap_or(f64::NAN))),
+        trace: r
+            .trace
+            .iter()
+            .map(|p| TraceRow {
+                seconds: timings.then_some(Num(p.seconds)),
+                nodes: p.nodes,
+                objective_j: Num(p.objective),
+                bound_j: Num(p.bound),
+            })
+            .collect(),
         schedule: activities(cell, r),
         seconds: r.seconds,
     }
@@ -290,11 +325,11 @@ fn cyclic_error(data: &Dataset, e: CyclicError) -> CliError {
 }
 
 /// The table as printed.
-pub fn table(rows: &[Row]) -> String {
+pub fn table(rows: &[Row], first: &[Option<f64>]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:>3}  {:<24} {:>3} {:>4} {:>9}  {:>14} {:>14} {:>14}  {:<12} {:>8} {:>8}  check",
+        "{:>3}  {:<24} {:>3} {:>4} {:>9}  {:>14} {:>14} {:>14}  {:<12} {:>8} {:>8} {:>8}  check",
         "#",
         "instance",
         "rob",
@@ -305,9 +340,10 @@ pub fn table(rows: &[Row]) -> String {
         "bound J",
         "status",
         "gap %",
+        "first s",
         "time s"
     );
-    for r in rows {
+    for (n, r) in rows.iter().enumerate() {
         let f = |x: Num, p: usize| match x.rounded() {
             Some(v) => format!("{v:.p$}"),
             None => "-".to_string(),
@@ -319,7 +355,7 @@ pub fn table(rows: &[Row]) -> String {
         let name: String = r.name.chars().take(24).collect();
         let _ = writeln!(
             s,
-            "{:>3}  {:<24} {:>3} {:>4} {:>9}  {:>14} {:>14} {:>14}  {:<12} {:>8} {:>8.2}  {}",
+            "{:>3}  {:<24} {:>3} {:>4} {:>9}  {:>14} {:>14} {:>14}  {:<12} {:>8} {:>8} {:>8.2}  {}",
             r.instance,
             name,
             r.robots,
@@ -330,6 +366,7 @@ pub fn table(rows: &[Row]) -> String {
             f(r.bound_j, 2),
             r.status,
             gap,
+            f(Num(first.get(n).copied().flatten().unwrap_or(f64::NAN)), 2),
             r.seconds,
             match (r.energy_j.rounded(), r.violations.is_empty()) {
                 (None, _) => "-",
@@ -349,6 +386,7 @@ fn options(args: &Args) -> Result<CyclicOptions, CliError> {
         gap: s.gap.unwrap_or(SolveOptions::default().gap),
         threads: s.threads.map(usize::from).or(Some(1)),
         seed: s.seed.unwrap_or(0),
+        interrupt: Some(super::signal::interrupt()),
         ..SolveOptions::default()
     };
     solver.check().map_err(|e| CliError::Usage(e.to_string()))?;
@@ -370,6 +408,7 @@ fn options(args: &Args) -> Result<CyclicOptions, CliError> {
         tolerance,
         segments: args.segments,
         solver,
+        ..CyclicOptions::default()
     })
 }
 
@@ -392,13 +431,40 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
                 .to_string(),
         ));
     }
+    let started = std::time::Instant::now();
     let data = load_dataset(&args.file)?;
-    let opts = options(args)?;
+    let mut opts = options(args)?;
+    let chosen = selected(&data, args.instance)?;
     let mut rows = Vec::new();
-    for k in selected(&data, args.instance)? {
-        let r = cyclic::solve(&data.instances[k], &opts).map_err(|e| cyclic_error(&data, e))?;
-        rows.push(row(&data, k, &r));
+    let mut first = Vec::new();
+    // A signal stops the solve in progress, which keeps its best schedule; the instances
+    // solved so far and that one are printed, the rest are not started.
+    let solving = super::signal::Solving::start();
+    for (n, &k) in chosen.iter().enumerate() {
+        if super::signal::received().is_some() {
+            break;
+        }
+        // One instance: its time limit counts reading the file; several: each its own.
+        opts.started = Some(if n == 0 && chosen.len() == 1 {
+            started
+        } else {
+            std::time::Instant::now()
+        });
+        let line = super::progress::anytime_line(&format!("instance {k}"));
+        let tell = |p: &cyclic::TracePoint| {
+            if let Some(b) = &line {
+                b.set_message(super::progress::anytime_message(p));
+            }
+        };
+        let r = cyclic::solve_with(&data.instances[k], &opts, Some(&tell));
+        if let Some(b) = &line {
+            b.finish_and_clear();
+        }
+        let r = r.map_err(|e| cyclic_error(&data, e))?;
+        rows.push(row(&data, k, &r, args.timings));
+        first.push(r.first_schedule);
     }
+    drop(solving);
     if args.json {
         let doc = Doc {
             schema: SCHEMA,
@@ -407,7 +473,11 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
         };
         super::out::print(&json::to_text(&doc))?;
     } else {
-        super::out::print(&table(&rows))?;
+        super::out::print(&table(&rows, &first))?;
+    }
+    if let Some(sig) = super::signal::received() {
+        let any = rows.iter().any(|r| r.energy_j.rounded().is_some());
+        return Err(CliError::Interrupted(sig, any));
     }
     let failed: Vec<String> = rows
         .iter()

@@ -46,3 +46,34 @@ pub fn cell_energy(
     }
     result.map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
 }
+
+/// A live line on stderr for an anytime solve (hidden when stderr is not a terminal): the
+/// incumbent, the bound, the gap and the elapsed time, updated at each trace point.
+pub fn anytime_line(label: &str) -> Option<ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = ProgressBar::new_spinner();
+    if let Ok(style) = ProgressStyle::with_template("{spinner} {prefix}: {msg} ({elapsed})") {
+        bar.set_style(style);
+    }
+    bar.set_prefix(label.to_string());
+    bar.set_message("bounds");
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    Some(bar)
+}
+
+/// The line's text at trace point `p`.
+pub fn anytime_message(p: &crate::schedule::cyclic::TracePoint) -> String {
+    let gap = crate::schedule::cyclic::anytime::gap(p.objective, p.bound);
+    if p.objective.is_finite() {
+        format!(
+            "incumbent {:.2} J, bound {:.2} J, gap {:.3} %",
+            p.objective,
+            p.bound,
+            100.0 * gap
+        )
+    } else {
+        format!("no schedule yet, bound {:.2} J", p.bound)
+    }
+}

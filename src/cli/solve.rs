@@ -237,6 +237,11 @@ pub struct Args {
     /// tool's `--number-of-segments`), 1..1000.
     #[arg(long, value_name = "N", conflicts_with = "pwl", value_parser = parse_segments)]
     pub segments: Option<usize>,
+    /// A dataset (`.xml`): with `--json`, also the time to the first schedule and each trace
+    /// point's time (they depend on the machine: the JSON is then no longer the same bytes
+    /// run after run).
+    #[arg(long)]
+    pub timings: bool,
 }
 
 /// The most `--segments` per movement: 1000 solve `tests/fixtures/datasets/order.xml` in

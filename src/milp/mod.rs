@@ -19,9 +19,11 @@ use std::fmt::Write as _;
 use crate::span::Span;
 
 mod expr;
+mod restrict;
 mod solve;
 
 pub use expr::{Constraint, Expr};
+pub use restrict::{Keep, SubProblem};
 pub use solve::{
     HighsOption, Interrupt, Limit, MilpSolution, SolveError, SolveOptions, SolveStatus,
 };
@@ -191,6 +193,13 @@ impl Problem {
 
     /// Adds `coef` to the objective coefficient of `col`.
     pub fn add_objective(&mut self, col: ColId, coef: f64) {
+        // Columns are mostly costed in the order they are made: append without a re-sort.
+        if self.objective.last().is_none_or(|&(c, _)| c < col) {
+            if coef != 0.0 {
+                self.objective.push((col, coef));
+            }
+            return;
+        }
         let terms = std::mem::take(&mut self.objective);
         self.objective = normalise(terms.into_iter().chain([(col, coef)]));
     }

@@ -80,7 +80,24 @@ impl Interrupt {
     }
 }
 
-/// HiGHS's callback: interrupt when the flag behind `user` is set.
+/// What HiGHS's interrupt callback watches during one solve: the interrupt's flag, if any, and
+/// the deadline of the time limit (HiGHS's own `time_limit` is checked too seldom in a large
+/// MIP's root: a 30-s limit was seen to end after 47 s).
+struct Watch {
+    flag: Option<Arc<AtomicBool>>,
+    deadline: Option<std::time::Instant>,
+}
+
+impl Watch {
+    fn stop(&self) -> bool {
+        self.flag.as_ref().is_some_and(|f| f.load(Ordering::SeqCst))
+            || self
+                .deadline
+                .is_some_and(|d| std::time::Instant::now() >= d)
+    }
+}
+
+/// HiGHS's callback: interrupt when the [`Watch`] behind `user` says stop.
 unsafe extern "C" fn on_interrupt_poll(
     _kind: std::os::raw::c_int,
     _message: *const std::os::raw::c_char,
@@ -91,25 +108,26 @@ unsafe extern "C" fn on_interrupt_poll(
     if user.is_null() || data_in.is_null() {
         return;
     }
-    // SAFETY: `user` is the `AtomicBool` of an `Interrupt` kept alive by the options for the
-    // whole solve (see `watch_interrupt`); `data_in` is HiGHS's own, non-null.
+    // SAFETY: `user` is a `Watch` boxed by `watch` and kept alive by the caller for the whole
+    // solve; `data_in` is HiGHS's own, non-null.
     unsafe {
-        if (*user.cast::<AtomicBool>()).load(Ordering::SeqCst) {
+        if (*user.cast::<Watch>()).stop() {
             (*data_in).user_interrupt = 1;
         }
     }
 }
 
-/// Makes HiGHS poll `interrupt` during `model`'s solve.
-fn watch_interrupt(model: &mut Model, interrupt: &Interrupt) {
-    let flag = Arc::as_ptr(&interrupt.0)
+/// Makes HiGHS poll `watch` during `model`'s solve; the caller keeps the box alive until the
+/// solve returns.
+fn watch(model: &mut Model, watch: &Watch) {
+    let user = std::ptr::from_ref(watch)
         .cast_mut()
         .cast::<std::os::raw::c_void>();
-    // SAFETY: the pointer is HiGHS's own; `flag` outlives the solve (the caller holds the
-    // options, and so the `Arc`, until `try_solve` returns), and the callback only reads it.
+    // SAFETY: the pointer is HiGHS's own; `watch` outlives the solve (see above), and the
+    // callback only reads it.
     unsafe {
         let highs = model.as_mut_ptr();
-        highs_sys::Highs_setCallback(highs, Some(on_interrupt_poll), flag);
+        highs_sys::Highs_setCallback(highs, Some(on_interrupt_poll), user);
         for kind in [
             highs_sys::kHighsCallbackSimplexInterrupt,
             highs_sys::kHighsCallbackIpmInterrupt,
@@ -444,8 +462,14 @@ impl Problem {
         };
         opts.apply(&mut model, free_integer, max_nodes)?;
         self.set_start(&mut model, start);
-        if let Some(i) = &opts.interrupt {
-            watch_interrupt(&mut model, i);
+        let w = Box::new(Watch {
+            flag: opts.interrupt.as_ref().map(|i| Arc::clone(&i.0)),
+            deadline: opts
+                .time_limit
+                .and_then(|tl| t.checked_add(std::time::Duration::try_from_secs_f64(tl).ok()?)),
+        });
+        if w.flag.is_some() || w.deadline.is_some() {
+            watch(&mut model, &w);
         }
         let Ok(mut solved) = model.try_solve() else {
             return Ok(fail(SolveStatus::Error));
@@ -454,7 +478,18 @@ impl Problem {
             .int_info_value(c"primal_solution_status")
             .map(|v| v == 2)
             .unwrap_or(false);
-        let status = SolveStatus::from_highs(solved.status(), has_primal);
+        let mut status = SolveStatus::from_highs(solved.status(), has_primal);
+        // Stopped by the deadline, not by the interrupt: that is the time limit.
+        let by_clock = !w.flag.as_ref().is_some_and(|f| f.load(Ordering::SeqCst));
+        if by_clock {
+            status = match status {
+                SolveStatus::Stopped(Limit::Interrupt) => SolveStatus::Stopped(Limit::Time),
+                SolveStatus::StoppedNoSolution(Limit::Interrupt) => {
+                    SolveStatus::StoppedNoSolution(Limit::Time)
+                }
+                s => s,
+            };
+        }
         if !status.has_solution() {
             return Ok(fail(status));
         }

@@ -29,6 +29,8 @@ pub struct MoveAlt {
     pub select: ColId,
     /// Duration of this movement (0 unless selected).
     pub dur: ColId,
+    /// Its PWL energy `W` (`None`: a single-point PWL, a constant on the selector).
+    pub energy: Option<ColId>,
 }
 
 /// Columns of one activity.
@@ -56,6 +58,41 @@ pub struct CyclicCompiled {
 }
 
 impl CyclicCompiled {
+    /// The robot each column belongs to (`None`: a collision's period shift, which couples two
+    /// robots). Every objective term belongs to one robot.
+    pub fn owners(&self) -> Vec<Option<usize>> {
+        let mut owner = vec![None; self.problem.columns.len()];
+        let mut own = |c: ColId, r: usize| {
+            if let Some(o) = owner.get_mut(c.0) {
+                *o = Some(r);
+            }
+        };
+        for (r, acts) in self.statics.iter().enumerate() {
+            for a in acts {
+                own(a.start, r);
+                own(a.dur, r);
+                for x in &a.alts {
+                    own(x.select, r);
+                    own(x.dur, r);
+                }
+            }
+        }
+        for (r, acts) in self.dynamics.iter().enumerate() {
+            for a in acts {
+                own(a.start, r);
+                own(a.dur, r);
+                for x in &a.alts {
+                    own(x.select, r);
+                    own(x.dur, r);
+                    if let Some(w) = x.energy {
+                        own(w, r);
+                    }
+                }
+            }
+        }
+        owner
+    }
+
     /// The schedule at column values `x`.
     pub fn schedule(&self, x: &[f64]) -> CyclicSchedule {
         let v = |c: ColId| x.get(c.0).copied().unwrap_or(0.0);
@@ -375,6 +412,7 @@ impl Builder<'_> {
                         });
                     }
                     self.pwl_error = self.pwl_error.max(approx.max_rel_error);
+                    let mut energy = None;
                     if approx.points.len() == 1 {
                         self.p.add_objective(y, approx.points[0].1);
                     } else {
@@ -393,11 +431,13 @@ impl Builder<'_> {
                             );
                         }
                         self.p.add_objective(w, 1.0);
+                        energy = Some(w);
                     }
                     alts.push(MoveAlt {
                         mov: t,
                         select: y,
                         dur: dt,
+                        energy,
                     });
                 }
                 let parts = alts.iter().fold(Expr::from(dur), |acc, x| acc - x.dur);

@@ -12,14 +12,18 @@
 //! functions in perspective form. The checker (`check.rs`) uses only the cell and the reported
 //! schedule, and the true energy functions.
 
-use crate::milp::{SolveError, SolveOptions, SolveStatus};
+use std::time::Instant;
+
+use crate::milp::{MilpSolution, SolveError, SolveOptions, SolveStatus};
 use crate::model::PwlTolerance;
 use crate::model::cyclic::CyclicCell;
 use crate::span::Span;
 
+pub mod anytime;
 pub mod check;
 pub mod compile;
 
+pub use anytime::{AnytimeLimits, TracePoint};
 pub use check::{CyclicCheck, check};
 pub use compile::{CyclicCompiled, Pwl, compile};
 
@@ -64,8 +68,12 @@ pub struct CyclicOptions {
     /// Instead of a tolerance, this many equal segments per movement (the published tool's
     /// `--number-of-segments`), for comparison with its figures.
     pub segments: Option<usize>,
-    /// HiGHS options.
+    /// HiGHS options; the time limit is the whole solve's, compiling and checking included.
     pub solver: SolveOptions,
+    /// Work limits of the anytime solver for large cells.
+    pub anytime: AnytimeLimits,
+    /// When the run started: the time limit counts from here (`None`: from the call).
+    pub started: Option<Instant>,
 }
 
 impl Default for CyclicOptions {
@@ -74,6 +82,8 @@ impl Default for CyclicOptions {
             tolerance: PwlTolerance::Relative(0.001),
             segments: None,
             solver: SolveOptions::default(),
+            anytime: AnytimeLimits::default(),
+            started: None,
         }
     }
 }
@@ -101,6 +111,13 @@ pub struct CyclicResult {
     pub pwl_error: f64,
     /// Columns, integer columns and rows of the MILP.
     pub size: (usize, usize, usize),
+    /// The incumbent and the bound over time (one point for a MILP solved whole).
+    pub trace: Vec<TracePoint>,
+    /// When the first schedule was found, s since the run started.
+    pub first_schedule: Option<f64>,
+    /// Whether the anytime solver ran (the MILP had at least
+    /// [`AnytimeLimits::min_integer`] free integer columns).
+    pub anytime: bool,
 }
 
 /// Why a cyclic cell cannot be solved.
@@ -130,8 +147,55 @@ pub enum CyclicError {
 
 /// Compiles, solves and checks `cell`.
 pub fn solve(cell: &CyclicCell, opts: &CyclicOptions) -> Result<CyclicResult, CyclicError> {
+    solve_with(cell, opts, None)
+}
+
+/// [`solve`], telling `progress` of every new incumbent and bound.
+pub fn solve_with(
+    cell: &CyclicCell,
+    opts: &CyclicOptions,
+    progress: Option<anytime::Progress<'_>>,
+) -> Result<CyclicResult, CyclicError> {
+    let started = opts.started.unwrap_or_else(Instant::now);
     let c = compile(cell, Pwl::from(opts))?;
-    let sol = c.problem.solve(&opts.solver)?;
+    let free_integer = c
+        .problem
+        .columns
+        .iter()
+        .filter(|x| x.kind != crate::milp::VarKind::Continuous && x.lower < x.upper)
+        .count();
+    let large = free_integer >= opts.anytime.min_integer;
+    let sol = if large {
+        let a = anytime::solve(cell, &c, &opts.solver, opts.anytime, started, progress);
+        let sol = MilpSolution {
+            status: a.status,
+            objective: a.objective,
+            bound: a.bound,
+            gap: anytime::gap(a.objective, a.bound),
+            values: a.values,
+            seconds: started.elapsed().as_secs_f64(),
+            nodes: a.nodes,
+        };
+        (sol, a.trace, a.first_schedule)
+    } else {
+        let mut o = opts.solver.clone();
+        o.time_limit = o
+            .time_limit
+            .map(|t| (t - started.elapsed().as_secs_f64()).max(0.01));
+        let sol = c.problem.solve(&o)?;
+        let point = TracePoint {
+            seconds: started.elapsed().as_secs_f64(),
+            nodes: sol.nodes,
+            objective: sol.objective,
+            bound: sol.bound,
+        };
+        let first = sol.status.has_solution().then_some(point.seconds);
+        if let Some(f) = progress {
+            f(&point);
+        }
+        (sol, vec![point], first)
+    };
+    let (sol, trace, first_schedule) = sol;
     let schedule = sol
         .status
         .has_solution()
@@ -153,5 +217,8 @@ pub fn solve(cell: &CyclicCell, opts: &CyclicOptions) -> Result<CyclicResult, Cy
             c.problem.num_integer(),
             c.problem.rows.len(),
         ),
+        trace,
+        first_schedule,
+        anytime: large,
     })
 }
