@@ -61,6 +61,29 @@ fn json_rows_are_reproducible_and_agree_with_the_table() {
 }
 
 #[test]
+fn the_trace_is_in_the_json_and_its_times_only_with_timings() {
+    let f = fixture("modes-locations.xml");
+    let f = f.to_str().expect("utf-8 path");
+    let plain = cellc(&["solve", f, "--json"]);
+    assert!(plain.status.success(), "{}", text(&plain).1);
+    let doc: serde_json::Value = serde_json::from_slice(&plain.stdout).expect("JSON");
+    let row = &doc["instances"][0];
+    // A small MILP is solved whole: one trace point, objective and bound those of the row.
+    assert_eq!(row["anytime"], false);
+    let trace = row["trace"].as_array().expect("trace");
+    assert_eq!(trace.len(), 1);
+    assert_eq!(trace[0]["objective_j"], row["objective_j"]);
+    assert_eq!(trace[0]["bound_j"], row["bound_j"]);
+    assert!(trace[0].get("seconds").is_none() && row.get("first_schedule_s").is_none());
+    let timed = cellc(&["solve", f, "--json", "--timings"]);
+    let doc: serde_json::Value = serde_json::from_slice(&timed.stdout).expect("JSON");
+    let row = &doc["instances"][0];
+    let first = row["first_schedule_s"].as_f64().expect("a time");
+    let at = row["trace"][0]["seconds"].as_f64().expect("a time");
+    assert!(first >= 0.0 && (first - at).abs() < 1e-12, "{first} vs {at}");
+}
+
+#[test]
 fn an_instance_out_of_range_is_a_usage_error() {
     let f = fixture("order.xml");
     let o = cellc(&["solve", f.to_str().expect("path"), "--instance", "3"]);
