@@ -80,7 +80,10 @@ fn the_trace_is_in_the_json_and_its_times_only_with_timings() {
     let row = &doc["instances"][0];
     let first = row["first_schedule_s"].as_f64().expect("a time");
     let at = row["trace"][0]["seconds"].as_f64().expect("a time");
-    assert!(first >= 0.0 && (first - at).abs() < 1e-12, "{first} vs {at}");
+    assert!(
+        first >= 0.0 && (first - at).abs() < 1e-12,
+        "{first} vs {at}"
+    );
 }
 
 #[test]
