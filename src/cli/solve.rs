@@ -165,6 +165,9 @@ pub fn tuning(
             .transpose()
     };
     opts.solver.log = var("CELLC_HIGHS_LOG").is_some();
+    opts.solver.on_log = Some(crate::milp::LogSink(std::sync::Arc::new(|line: &str| {
+        super::out::eprintln(line);
+    })));
     opts.pair_bounds = var("CELLC_NO_PAIRS").is_none();
     if let Some(list) = text("CELLC_HIGHS_OPTS")? {
         for item in list.split(';').map(str::trim).filter(|i| !i.is_empty()) {

@@ -25,7 +25,7 @@ mod solve;
 pub use expr::{Constraint, Expr};
 pub use restrict::{Keep, SubProblem};
 pub use solve::{
-    HighsOption, Interrupt, Limit, MilpSolution, SolveError, SolveOptions, SolveStatus,
+    HighsOption, Interrupt, Limit, LogSink, MilpSolution, SolveError, SolveOptions, SolveStatus,
 };
 
 /// Index of a column in [`Problem::columns`].

@@ -41,8 +41,12 @@ pub struct SolveOptions {
     /// Branch-and-bound nodes per solve (HiGHS's `mip_max_nodes`; `None`: no limit): a work
     /// limit that, unlike `time_limit`, does not depend on the machine's speed or load.
     pub max_nodes: Option<u64>,
-    /// Show HiGHS's own log on stdout (and the scheduler's one line per sub-solve on stderr).
+    /// Show HiGHS's own log on stdout, and pass the scheduler's one line per sub-solve to
+    /// [`SolveOptions::on_log`].
     pub log: bool,
+    /// Where the scheduler's log lines go when `log` is set (`None`: nowhere). The library
+    /// never prints; the command line passes a writer to stderr.
+    pub on_log: Option<LogSink>,
     /// Further HiGHS options, set after cellc's own (so they may override them).
     pub highs: Vec<HighsOption>,
     /// Stops the solve when requested (the command line requests it on Ctrl-C); `None`: no
@@ -149,6 +153,32 @@ impl Default for SolveOptions {
             log: false,
             highs: Vec::new(),
             interrupt: None,
+            on_log: None,
+        }
+    }
+}
+
+/// A receiver of log lines, shared by the solves of one run. Equal when it is the same one.
+#[derive(Clone)]
+pub struct LogSink(pub Arc<dyn Fn(&str) + Send + Sync>);
+
+impl std::fmt::Debug for LogSink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("LogSink")
+    }
+}
+
+impl PartialEq for LogSink {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl SolveOptions {
+    /// Passes `line` (made only when logging) to [`SolveOptions::on_log`] if `log` is set.
+    pub fn say(&self, line: impl FnOnce() -> String) {
+        if let (true, Some(sink)) = (self.log, &self.on_log) {
+            (sink.0)(&line());
         }
     }
 }

@@ -232,16 +232,16 @@ pub fn improve(
             )?;
             best.solves += 1;
             best.nodes += sol.nodes;
-            if opts.log {
-                eprintln!(
+            opts.say(|| {
+                format!(
                     "lns: neighbourhood {h} ({} free): {:?} {} J, {} nodes, {:.2} s",
                     free.len(),
                     sol.status,
                     sol.objective,
                     sol.nodes,
                     sol.seconds
-                );
-            }
+                )
+            });
             if sol.status == SolveStatus::Optimal {
                 done[h] = Some(now);
             }

@@ -291,9 +291,8 @@ fn energy_solve(
             ..opts.solver.clone()
         };
         let k = super::bound::add_pair_bounds(cell, inputs, c, bound, &sub, PAIR_NODES)?;
-        if opts.solver.log {
-            eprintln!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64());
-        }
+        opts.solver
+            .say(|| format!("pair bounds: {k} rows, {:.2} s", t.elapsed().as_secs_f64()));
     }
     let lns = if large {
         lns_start(cell, c, warm, opts)?
@@ -384,12 +383,12 @@ fn lns_start(
     let Some(l) = super::lns::improve(cell, c, warm, &opts.solver, &limits, lower_bound)? else {
         return Ok(None);
     };
-    if opts.solver.log {
-        eprintln!(
+    opts.solver.say(|| {
+        format!(
             "lns: {} -> {} J, {} sub-MILPs, {} improving, {} nodes, {:.2} s",
             l.initial, l.objective, l.solves, l.improvements, l.nodes, l.seconds
-        );
-    }
+        )
+    });
     Ok(Some(l))
 }
 

@@ -523,26 +523,17 @@ impl Search<'_> {
                 *slot = k;
             }
         };
-        for a in &self.c.statics[r] {
-            for alt in &a.alts {
-                if v(alt.select) > 0.5 {
-                    set(alt.select, Keep::Fixed(1.0));
-                } else {
-                    set(alt.select, Keep::Fixed(0.0));
-                    set(alt.dur, Keep::Fixed(0.0));
-                }
-            }
-        }
-        for a in &self.c.dynamics[r] {
-            for alt in &a.alts {
-                if v(alt.select) > 0.5 {
-                    set(alt.select, Keep::Fixed(1.0));
-                } else {
-                    set(alt.select, Keep::Fixed(0.0));
-                    set(alt.dur, Keep::Fixed(0.0));
-                    if let Some(w) = alt.energy {
-                        set(w, Keep::Fixed(0.0));
-                    }
+        let statics = self.c.statics[r].iter().flat_map(|a| &a.alts);
+        let statics = statics.map(|alt| (alt.select, [Some(alt.dur), None]));
+        let dynamics = self.c.dynamics[r].iter().flat_map(|a| &a.alts);
+        let dynamics = dynamics.map(|alt| (alt.select, [Some(alt.dur), alt.energy]));
+        for (select, rest) in statics.chain(dynamics) {
+            if v(select) > 0.5 {
+                set(select, Keep::Fixed(1.0));
+            } else {
+                set(select, Keep::Fixed(0.0));
+                for c in rest.into_iter().flatten() {
+                    set(c, Keep::Fixed(0.0));
                 }
             }
         }

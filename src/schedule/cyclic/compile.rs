@@ -69,25 +69,21 @@ impl CyclicCompiled {
         };
         for (r, acts) in self.statics.iter().enumerate() {
             for a in acts {
-                own(a.start, r);
-                own(a.dur, r);
-                for x in &a.alts {
-                    own(x.select, r);
-                    own(x.dur, r);
-                }
+                let alts = a.alts.iter().flat_map(|x| [x.select, x.dur]);
+                [a.start, a.dur]
+                    .into_iter()
+                    .chain(alts)
+                    .for_each(|c| own(c, r));
             }
         }
         for (r, acts) in self.dynamics.iter().enumerate() {
             for a in acts {
-                own(a.start, r);
-                own(a.dur, r);
-                for x in &a.alts {
-                    own(x.select, r);
-                    own(x.dur, r);
-                    if let Some(w) = x.energy {
-                        own(w, r);
-                    }
-                }
+                let alts = a
+                    .alts
+                    .iter()
+                    .flat_map(|x| [Some(x.select), Some(x.dur), x.energy]);
+                let cols = [a.start, a.dur].into_iter().chain(alts.flatten());
+                cols.for_each(|c| own(c, r));
             }
         }
         owner
