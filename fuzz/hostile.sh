@@ -77,4 +77,60 @@ for c in "check /dev/zero" "fmt /dev/zero" "compile /dev/zero" "energy $T/zero.c
   "dynamics /dev/zero --input $CSV"; do
   run 20 $c
 done
+# Round three (issue 28): extreme names, output directories, signals in every phase.
+LONG=$(head -c 65536 /dev/zero | tr '\0' p)
+sed -e "s/robot puma:/robot $LONG:/" -e "s/puma\./$LONG./g" $ONE >"$T/long.cell"
+python3 - "$T" <<'PY'
+import sys
+s = open('tests/fixtures/datasets/collision.xml').read()
+open(sys.argv[1] + '/long.xml', 'w').write(s.replace('<name>a</name>', '<name>' + 'a' * 190000 + '</name>', 1))
+PY
+# Memory: a 1 GB address space is plenty for these (the round measured 2.8 GB).
+lowmem() {
+  local rc
+  (ulimit -v 1500000; timeout 120 "$B" "$@" >/dev/null 2>"$T/err"); rc=$?
+  if [ $rc -gt 2 ] || grep -q panicked "$T/err"; then bad "rc=$rc: ${*:0:3} :: $(head -c 200 "$T/err")"; fi
+}
+for c in check fmt compile orders "energy --n-t 60" "solve --time-limit 20" "sweep --time-limit 20"; do
+  lowmem $c "$T/long.cell"
+done
+lowmem solve "$T/long.cell" --out "$T/long-out"
+lowmem solve "$T/long.xml"; lowmem solve "$T/long.xml" --json; lowmem import "$T/long.xml" -o "$T/long-imp"
+
+# A rerun into an --out directory keeps what cellc did not write; a link stays a link.
+G2=examples/two-robots.cell
+mkdir "$T/o" && "$B" solve $G2 --out "$T/o" >/dev/null 2>&1 || bad "first --out run"
+cp $G2 "$T/o/plant.cell"; echo note >"$T/o/note.txt"; ln -s "$T/o" "$T/o-link"
+"$B" solve "$T/o/plant.cell" --out "$T/o-link" >/dev/null 2>"$T/err" || bad "rerun: $(head -c 200 "$T/err")"
+[ -f "$T/o/plant.cell" ] && [ -f "$T/o/note.txt" ] || bad "a rerun deleted the user's files"
+[ -L "$T/o-link" ] || bad "a rerun replaced the link to the --out directory"
+"$B" import tests/fixtures/datasets/order.xml -o "$T/o" >/dev/null 2>&1
+[ -f "$T/o/plant.cell" ] || bad "import -o deleted the user's files"
+
+# Signals in every phase of every solve kind: exit 130/143, and an incumbent is not lost.
+# signal DELAY SIG EXPECT ARGS...: EXPECT `json` wants a JSON document on stdout.
+signal() {
+  local d=$1 sig=$2 want=$3; shift 3
+  "$B" "$@" >"$T/sig.out" 2>"$T/err" & local p=$!
+  sleep "$d"; kill -"$sig" $p 2>/dev/null; wait $p; local rc=$?
+  if grep -q panicked "$T/err"; then bad "signal $sig at $d s: $*: panic"; return; fi
+  case $rc in
+    0|130|143) ;;
+    *) bad "signal $sig at $d s: $*: rc=$rc $(head -c 200 "$T/err")"; return ;;
+  esac
+  if [ "$want" = json ] && [ $rc -ne 0 ] && ! grep -q "before any schedule" "$T/err"; then
+    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$T/sig.out" 2>/dev/null ||
+      bad "signal $sig at $d s: $*: rc=$rc with no document on stdout"
+  fi
+}
+
+"$B" import ../shared/datasets/generated/small_cells.xml --instance 0 >"$T/cyc.cell" 2>/dev/null
+for sig in INT TERM; do
+  for d in 0.2 1 3 8; do
+    signal $d $sig json solve examples/four-robot-cell.cell --json --time-limit 30
+    signal $d $sig json sweep examples/four-robot-cell.cell --json --time-limit 30
+    signal $d $sig json solve ../shared/datasets/generated/small_cells.xml --all --json --time-limit 5
+    [ -s "$T/cyc.cell" ] && signal $d $sig json solve "$T/cyc.cell" --json --time-limit 20
+  done
+done
 echo done

@@ -116,7 +116,19 @@ impl Default for Settings {
     }
 }
 
-/// Upper bound on the cycle time.
+/// The longest cycle bound cellc takes, s (11.6 days): the MILP's big-M rows scale with it,
+/// and beyond it HiGHS's integrality tolerance leaks whole seconds. Written in the file, given
+/// as `--cycle`, or reached as a percentage of the minimum, a longer bound is refused.
+pub const MAX_CYCLE: f64 = 1e6;
+
+/// [`MAX_CYCLE`] as the messages write it.
+pub const MAX_CYCLE_TEXT: &str = "at most 1e6 s (11.6 days)";
+
+/// Why [`MAX_CYCLE`] is there, for the messages' hint.
+pub const MAX_CYCLE_WHY: &str =
+    "the scheduling MILP's rows scale with the cycle; a production cycle is seconds to hours";
+
+/// An upper bound on the cycle time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum CycleBound {
     /// At most this many seconds.

@@ -384,7 +384,7 @@ fn options(args: &Args) -> Result<CyclicOptions, CliError> {
     let solver = SolveOptions {
         time_limit: Some(s.time_limit.unwrap_or(DEFAULT_TIME_LIMIT)),
         gap: s.gap.unwrap_or(SolveOptions::default().gap),
-        threads: s.threads.map(usize::from).or(Some(1)),
+        threads: super::solve::Threads::resolve(s.threads, Some(1)),
         seed: s.seed.unwrap_or(0),
         interrupt: Some(super::signal::interrupt()),
         ..SolveOptions::default()
@@ -464,7 +464,7 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
         rows.push(row(&data, k, &r, args.timings));
         first.push(r.first_schedule);
     }
-    drop(solving);
+    // A signal while the results are printed ends cellc after them, not halfway.
     if args.json {
         let doc = Doc {
             schema: SCHEMA,
@@ -475,6 +475,7 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
     } else {
         super::out::print(&table(&rows, &first))?;
     }
+    drop(solving);
     if let Some(sig) = super::signal::received() {
         let any = rows.iter().any(|r| r.energy_j.rounded().is_some());
         return Err(CliError::Interrupted(sig, any));

@@ -290,6 +290,11 @@ pub fn main() -> ExitCode {
         Command::Sweep(a) => sweep::run(a),
         Command::Import(a) => import_cell::run(a),
     };
+    // A signal held while a document was written ends the command now.
+    let result = result.and_then(|()| match signal::received() {
+        Some(sig) => Err(CliError::Interrupted(sig, true)),
+        None => Ok(()),
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -12,11 +12,13 @@ use super::CliError;
 
 /// Writes `text` to stdout and flushes it.
 pub fn print(text: &str) -> Result<(), CliError> {
+    let _whole = super::signal::Writing::start();
     write_to(&mut std::io::stdout().lock(), text)
 }
 
 /// [`print`] followed by a newline.
 pub fn println(text: &str) -> Result<(), CliError> {
+    let _whole = super::signal::Writing::start();
     let mut out = std::io::stdout().lock();
     write_to(&mut out, text)?;
     write_to(&mut out, "\n")

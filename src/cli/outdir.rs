@@ -3,7 +3,14 @@
 //! replaces DIR only once every file is in it, with a `cellc-manifest.json` naming the files
 //! and the run. A failed or interrupted run leaves DIR as it was. A non-empty DIR without a
 //! manifest is refused, so cellc never replaces a directory it did not write.
+//!
+//! A rerun replaces only what the previous run wrote (the files its manifest names). Every
+//! other entry of DIR (the input file, the user's notes) is carried into the staging directory
+//! first, as a hard link (a copy where a link cannot be made), so it survives the swap whole;
+//! a file of this run that would overwrite one of them is refused. A DIR that is a symbolic
+//! link to a directory stays a link: the directory it points to is the one replaced.
 
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 use super::CliError;
@@ -30,9 +37,15 @@ pub struct Manifest {
 /// [`OutDir::commit`].
 #[derive(Debug)]
 pub struct OutDir {
+    /// The directory given, or the one it links to.
     target: PathBuf,
+    /// As the user wrote it, for messages.
+    given: PathBuf,
     staging: PathBuf,
     files: Vec<String>,
+    /// Entries of a previous run's DIR that cellc did not write (relative paths, files and
+    /// links; directories are made as needed).
+    foreign: BTreeSet<PathBuf>,
     committed: bool,
 }
 
@@ -40,41 +53,104 @@ fn cannot(target: &Path, what: impl std::fmt::Display) -> CliError {
     CliError::message(format!("cannot use `--out {}`: {what}", target.display()))
 }
 
+/// `given`, or the directory it is a symbolic link to.
+fn resolve(given: &Path) -> Result<PathBuf, CliError> {
+    let is_link = std::fs::symlink_metadata(given).is_ok_and(|m| m.file_type().is_symlink());
+    if !is_link {
+        return Ok(given.to_path_buf());
+    }
+    match std::fs::canonicalize(given) {
+        Ok(p) if p.is_dir() => Ok(p),
+        Ok(_) => Err(cannot(
+            given,
+            "it is a link to something that is not a directory",
+        )),
+        Err(e) => Err(cannot(
+            given,
+            format!("it is a link that leads nowhere ({e})"),
+        )),
+    }
+}
+
+/// The entries of `dir` a previous run (its manifest) did not write: relative paths of files
+/// and links. With a manifest that cannot be read, every entry but the manifest.
+fn foreign_entries(dir: &Path) -> Result<BTreeSet<PathBuf>, std::io::Error> {
+    let ours: BTreeSet<PathBuf> = std::fs::read(dir.join(MANIFEST))
+        .ok()
+        .and_then(|b| serde_json::from_slice::<Manifest>(&b).ok())
+        .map(|m| m.files.iter().map(PathBuf::from).collect())
+        .unwrap_or_default();
+    let mut out = BTreeSet::new();
+    let mut todo = vec![PathBuf::new()];
+    while let Some(rel) = todo.pop() {
+        for e in std::fs::read_dir(dir.join(&rel))? {
+            let e = e?;
+            let path = rel.join(e.file_name());
+            if e.file_type()?.is_dir() {
+                todo.push(path);
+            } else if path != Path::new(MANIFEST) && !ours.contains(&path) {
+                out.insert(path);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Puts `from` at `to` without touching `from`: a hard link, a copy of the link, or a copy.
+fn carry(from: &Path, to: &Path) -> std::io::Result<()> {
+    if let Some(parent) = to.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let meta = std::fs::symlink_metadata(from)?;
+    if meta.file_type().is_symlink() {
+        return std::os::unix::fs::symlink(std::fs::read_link(from)?, to);
+    }
+    if std::fs::hard_link(from, to).is_ok() {
+        return Ok(());
+    }
+    std::fs::copy(from, to).map(|_| ())
+}
+
 impl OutDir {
-    /// Checks `target` and creates the staging directory beside it (and `target`'s parents).
-    pub fn prepare(target: &Path) -> Result<OutDir, CliError> {
+    /// Checks `given` and creates the staging directory beside it (and its parents).
+    pub fn prepare(given: &Path) -> Result<OutDir, CliError> {
+        let target = resolve(given)?;
+        let mut foreign = BTreeSet::new();
         if target.exists() {
             if !target.is_dir() {
-                return Err(cannot(target, "it exists and is not a directory"));
+                return Err(cannot(given, "it exists and is not a directory"));
             }
-            let mut entries = std::fs::read_dir(target).map_err(|e| cannot(target, e))?;
+            let mut entries = std::fs::read_dir(&target).map_err(|e| cannot(given, e))?;
             if entries.next().is_some() && !target.join(MANIFEST).is_file() {
                 return Err(cannot(
-                    target,
+                    given,
                     format!(
                         "it is not empty and holds no {MANIFEST}, so cellc did not write it; \
                          choose a new or empty directory"
                     ),
                 ));
             }
+            foreign = foreign_entries(&target).map_err(|e| cannot(given, e))?;
         }
         let name = target
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .filter(|n| n != "." && n != "..")
-            .ok_or_else(|| cannot(target, "it has no directory name"))?;
+            .ok_or_else(|| cannot(given, "it has no directory name"))?;
         let parent = match target.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        std::fs::create_dir_all(&parent).map_err(|e| cannot(target, e))?;
+        std::fs::create_dir_all(&parent).map_err(|e| cannot(given, e))?;
         let staging = parent.join(format!(".{name}.cellc-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&staging);
-        std::fs::create_dir(&staging).map_err(|e| cannot(target, e))?;
+        std::fs::create_dir(&staging).map_err(|e| cannot(given, e))?;
         Ok(OutDir {
-            target: target.to_path_buf(),
+            target,
+            given: given.to_path_buf(),
             staging,
             files: Vec::new(),
+            foreign,
             committed: false,
         })
     }
@@ -84,21 +160,26 @@ impl OutDir {
         &self.staging
     }
 
-    /// Writes one file `name` into the directory.
+    /// Writes one file `name` into the directory. A name that a file cellc did not write
+    /// already holds is refused.
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), CliError> {
+        let shown = self.given.join(name);
+        if self.foreign.contains(Path::new(name)) {
+            return Err(CliError::message(format!(
+                "cannot write {}: a file cellc did not write is there; move it or choose \
+                 another --out",
+                shown.display()
+            )));
+        }
         let path = self.staging.join(name);
-        write_synced(&path, bytes).map_err(|e| {
-            CliError::message(format!(
-                "cannot write {}: {e}",
-                self.target.join(name).display()
-            ))
-        })?;
+        write_synced(&path, bytes)
+            .map_err(|e| CliError::message(format!("cannot write {}: {e}", shown.display())))?;
         self.files.push(name.to_string());
         Ok(())
     }
 
-    /// Writes the manifest and puts the directory in place of the target (the old one, a
-    /// previous run's, removed).
+    /// Writes the manifest and puts the directory in place of the target: the entries a
+    /// previous run did not write are carried over, the rest of the old directory removed.
     pub fn commit(mut self, command: &str, input: &Path, status: &str) -> Result<(), CliError> {
         let mut files = self.files.clone();
         files.sort();
@@ -112,15 +193,24 @@ impl OutDir {
         let text = serde_json::to_string_pretty(&manifest)
             .map_err(|e| CliError::message(format!("manifest: {e}")))?;
         self.write(MANIFEST, format!("{text}\n").as_bytes())?;
-        let target = &self.target;
+        let given = self.given.clone();
         let fail = |e: std::io::Error| {
             CliError::message(format!(
                 "cannot move the results into {}: {e}",
-                target.display()
+                given.display()
             ))
         };
+        for rel in &self.foreign {
+            carry(&self.target.join(rel), &self.staging.join(rel)).map_err(|e| {
+                CliError::message(format!(
+                    "cannot keep {} (cellc did not write it) in the new results: {e}",
+                    given.join(rel).display()
+                ))
+            })?;
+        }
         // An empty or absent target is replaced in one rename; a previous run's is moved
-        // aside first, then removed.
+        // aside first, then removed (the carried entries live on as their links).
+        let target = &self.target;
         if std::fs::rename(&self.staging, target).is_err() {
             let old = self.staging.with_extension("old");
             std::fs::rename(target, &old).map_err(fail)?;
@@ -233,5 +323,46 @@ mod tests {
         let e = OutDir::prepare(&d.join("mine.txt")).unwrap_err();
         assert!(e.to_string().contains("not a directory"), "{e}");
         let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn a_rerun_keeps_what_cellc_did_not_write_and_a_link_stays_a_link() {
+        let real = tmp("kept");
+        let link = tmp("kept-link");
+        let mut a = OutDir::prepare(&real).unwrap();
+        a.write("results.json", b"1").unwrap();
+        a.commit("solve", Path::new("x.cell"), "complete").unwrap();
+        // The user puts the input and a note beside the results, one in a folder.
+        std::fs::write(real.join("plant.cell"), b"cell").unwrap();
+        std::fs::create_dir(real.join("notes")).unwrap();
+        std::fs::write(real.join("notes/today.txt"), b"note").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        let mut b = OutDir::prepare(&link).unwrap();
+        b.write("results.json", b"2").unwrap();
+        b.commit("solve", Path::new("plant.cell"), "complete")
+            .unwrap();
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(std::fs::read(real.join("results.json")).unwrap(), b"2");
+        assert_eq!(std::fs::read(real.join("plant.cell")).unwrap(), b"cell");
+        assert_eq!(
+            std::fs::read(real.join("notes/today.txt")).unwrap(),
+            b"note"
+        );
+        let m: Manifest =
+            serde_json::from_slice(&std::fs::read(real.join(MANIFEST)).unwrap()).unwrap();
+        assert_eq!(m.files, ["results.json"]);
+        // A result named like one of the user's files is refused, and nothing changes.
+        let mut c = OutDir::prepare(&real).unwrap();
+        let e = c.write("plant.cell", b"overwritten").unwrap_err();
+        assert!(e.to_string().contains("cellc did not write"), "{e}");
+        drop(c);
+        assert_eq!(std::fs::read(real.join("plant.cell")).unwrap(), b"cell");
+        let _ = std::fs::remove_file(&link);
+        let _ = std::fs::remove_dir_all(&real);
     }
 }

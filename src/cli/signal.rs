@@ -77,6 +77,26 @@ impl Drop for Solving {
     }
 }
 
+/// While alive, a signal waits instead of ending the process at once (outside a solve: inside
+/// one, [`Solving`] holds it already): held while a document is written to stdout, so that it
+/// is written whole; [`super::main`] then exits with the signal's code.
+pub struct Writing(bool);
+
+impl Writing {
+    /// Holds signals until dropped.
+    pub fn start() -> Self {
+        Writing(state().idle.swap(false, Ordering::SeqCst))
+    }
+}
+
+impl Drop for Writing {
+    fn drop(&mut self) {
+        if self.0 {
+            state().idle.store(true, Ordering::SeqCst);
+        }
+    }
+}
+
 /// The signal's name for messages.
 pub fn name(signal: i32) -> &'static str {
     match signal {

@@ -51,9 +51,10 @@ pub struct SolverArgs {
     #[arg(long, value_parser = parse_gap, allow_negative_numbers = true)]
     pub gap: Option<f64>,
     /// Worker threads for independent solves side by side (a sweep's bounds, the baseline),
-    /// 1..1024; the result is the same at any count (each HiGHS solve runs on one thread).
-    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=crate::lower::MAX_THREADS as i64))]
-    pub threads: Option<u16>,
+    /// 1..1024, or `auto` (one per core); the result is the same at any count (each HiGHS
+    /// solve runs on one thread).
+    #[arg(long, value_name = "N|auto", value_parser = parse_threads)]
+    pub threads: Option<Threads>,
     /// Solver random seed, 0..4294967295.
     #[arg(long)]
     pub seed: Option<u32>,
@@ -62,6 +63,42 @@ pub struct SolverArgs {
     /// exits 0 with status `node_limit` and its gap.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=i32::MAX as u64))]
     pub node_limit: Option<u64>,
+}
+
+/// `--threads`: a count, or one per core.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Threads {
+    /// One per core (`auto`).
+    Auto,
+    /// This many, 1..=[`crate::lower::MAX_THREADS`].
+    Count(usize),
+}
+
+impl Threads {
+    /// The solver's thread setting: `None` is one per core; `unset` when `--threads` is not
+    /// given.
+    pub fn resolve(given: Option<Threads>, unset: Option<usize>) -> Option<usize> {
+        match given {
+            None => unset,
+            Some(Threads::Auto) => None,
+            Some(Threads::Count(n)) => Some(n),
+        }
+    }
+}
+
+/// `--threads`: `auto` or 1..1024 (as the file's `solver { threads }`).
+pub fn parse_threads(text: &str) -> Result<Threads, String> {
+    let t = text.trim();
+    if t == "auto" {
+        return Ok(Threads::Auto);
+    }
+    match t.parse::<usize>() {
+        Ok(n) if (1..=crate::lower::MAX_THREADS).contains(&n) => Ok(Threads::Count(n)),
+        _ => Err(format!(
+            "expected `auto` or a whole number from 1 to {}, got `{text}`",
+            crate::lower::MAX_THREADS
+        )),
+    }
 }
 
 /// `--time-limit`: seconds, finite and > 0 (as the file's `solver { time_limit }`).
@@ -128,7 +165,7 @@ impl SolverArgs {
         let mut opts = ScheduleOptions::from(SolveOptions {
             time_limit: self.time_limit.or(s.time_limit),
             gap: self.gap.unwrap_or(s.gap),
-            threads: self.threads.map(usize::from).or(s.threads),
+            threads: Threads::resolve(self.threads, s.threads),
             seed: self.seed.unwrap_or(s.seed),
             max_nodes: self.node_limit,
             interrupt: Some(super::signal::interrupt()),
@@ -300,6 +337,13 @@ pub fn parse_cycle(text: &str) -> Result<CycleBound, CliError> {
     if v.is_nan() || v <= 0.0 || !v.is_finite() {
         return Err(bad());
     }
+    if v * scale > crate::model::MAX_CYCLE {
+        return Err(CliError::Usage(format!(
+            "cycle bound `{text}` is too long: it must be {} ({})",
+            crate::model::MAX_CYCLE_TEXT,
+            crate::model::MAX_CYCLE_WHY
+        )));
+    }
     Ok(CycleBound::Absolute {
         seconds: v * scale,
         span,
@@ -350,7 +394,7 @@ pub fn write_trajectories(
         let traced = trace::trace(&sc, d, strategy, cell.settings.controller_period)
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, r.op)]))?;
         dir.write(
-            &format!("trajectory-{}.csv", op.qualified_name()),
+            &crate::milp::bounded_name(format!("trajectory-{}.csv", op.qualified_name())),
             crate::trajectory::export::to_csv(&traced.table).as_bytes(),
         )?;
         written += 1;
@@ -401,6 +445,16 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
     let mc = schedule::min_cycle(&cell, &inp, &budget.left(&opts))
         .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
     let seconds = schedule::compile::bound_seconds(bound, mc.seconds);
+    if let Some(text) = args
+        .cycle
+        .as_deref()
+        .filter(|_| seconds > crate::model::MAX_CYCLE)
+    {
+        return Err(CliError::Usage(format!(
+            "cycle bound `{text}` is {seconds:.3e} s, too long: it must be {}",
+            crate::model::MAX_CYCLE_TEXT
+        )));
+    }
     let energy = || schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts));
     let (sched, baseline) = if scaling == Scaling::None {
         (energy(), None)
@@ -489,7 +543,8 @@ pub fn run(args: &Args) -> CmdResult {
         };
         d.commit("solve", &args.file, status)?;
     }
-    drop(solving);
+    // Still solving for the signals: one that comes while the results are printed ends
+    // cellc after them, never halfway through a document.
     if args.json {
         out::print(&text)?;
     } else {
@@ -506,7 +561,8 @@ pub fn run(args: &Args) -> CmdResult {
             ))?;
         }
     }
-    if let Some(sig) = signal {
+    drop(solving);
+    if let Some(sig) = signal.or_else(super::signal::received) {
         return Err(CliError::Interrupted(sig, true));
     }
     if !sched.check.ok() {

@@ -14,7 +14,7 @@ use super::solve::{Budget, SolverArgs, inputs, motion_curves, pool, sched_err, s
 use super::{CliError, CmdResult};
 use crate::report::json::{self, SweepStatus};
 use crate::report::sweep::{self, Point, SCALINGS};
-use crate::schedule;
+use crate::schedule::{self, MinCycle};
 
 /// Arguments of `cellc sweep`.
 #[derive(Debug, clap::Args)]
@@ -84,7 +84,7 @@ fn process_energy(cell: &crate::model::Cell, per_op: &[f64]) -> f64 {
 
 /// Runs the sweep and returns the minimum cycle time and the points (those solved before a
 /// signal, when one came: see [`super::signal::received`]).
-pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliError> {
+pub fn sweep(args: &Args) -> Result<(crate::model::Cell, MinCycle, Vec<Point>), CliError> {
     let (from, to, step) = (
         percent(&args.from)?,
         percent(&args.to)?,
@@ -165,7 +165,7 @@ pub fn sweep(args: &Args) -> Result<(crate::model::Cell, f64, Vec<Point>), CliEr
         }
     }
     bar.finish_and_clear();
-    Ok((cell, mc.seconds, points))
+    Ok((cell, mc, points))
 }
 
 /// Runs the command: `--out` checked first, its files written (whole) before the table.
@@ -173,7 +173,7 @@ pub fn run(args: &Args) -> CmdResult {
     let mut dir = args.out.as_deref().map(OutDir::prepare).transpose()?;
     let solving = super::signal::Solving::start();
     let (cell, min, points) = sweep(args)?;
-    let json_text = json::to_text(&sweep::document(&cell.name, min, &points));
+    let json_text = json::to_text(&sweep::document(&cell.name, &min, &points));
     let signal = super::signal::received();
     if let Some(mut d) = dir.take() {
         let title = format!("{}: energy per cycle against cycle time", cell.name);
@@ -187,11 +187,11 @@ pub fn run(args: &Args) -> CmdResult {
         };
         d.commit("sweep", &args.file, status)?;
     }
-    drop(solving);
+    // A signal while the results are printed ends cellc after them.
     if args.json {
         out::print(&json_text)?;
     } else {
-        out::print(&sweep::table(&cell.name, min, &points))?;
+        out::print(&sweep::table(&cell.name, &min, &points))?;
         if let Some(path) = &args.out {
             out::println(&format!(
                 "wrote {}",
@@ -199,7 +199,8 @@ pub fn run(args: &Args) -> CmdResult {
             ))?;
         }
     }
-    match signal {
+    drop(solving);
+    match signal.or_else(super::signal::received) {
         Some(sig) => Err(CliError::Interrupted(sig, true)),
         None => Ok(()),
     }

@@ -387,6 +387,20 @@ impl Walker {
                 .unwrap_or(n);
             return Err(self.err(at, "the production cycle time must be positive"));
         }
+        if cycle > crate::model::MAX_CYCLE {
+            let at = self
+                .one(n, &kids, "production-cycle-time", true)?
+                .unwrap_or(n);
+            return Err(self
+                .err(
+                    at,
+                    format!(
+                        "the production cycle time must be {}, not {cycle} s",
+                        crate::model::MAX_CYCLE_TEXT
+                    ),
+                )
+                .with_hint(crate::model::MAX_CYCLE_WHY));
+        }
         let (lags, compatibility, operations) =
             match self.one(n, &kids, "inter-robot-operations", false)? {
                 Some(ops) => self.operations(ops, &index)?,

@@ -6,8 +6,8 @@ use roxmltree::Node;
 
 use super::{BoxedDiagnostic, Res, Walker, parse_decimal};
 use crate::model::cyclic::{
-    CyclicRobot, DynamicActivity, EnergyFault, Location, Movement, PowerMode, StaticActivity,
-    energy_fault,
+    CyclicRobot, DEGREES, DynamicActivity, EnergyFault, Location, MAX_ENERGY, Movement, PowerMode,
+    StaticActivity, energy_fault,
 };
 
 impl Walker {
@@ -443,6 +443,40 @@ impl Walker {
                 return Err(self
                     .err(n, format!("the energy function is not convex on [{min}, {max}] s (at {d:.4} s)"))
                     .with_note("cellc's MILP takes a movement's energy as the epigraph of a convex piecewise-linear function"));
+            }
+            Some(EnergyFault::Degree(k)) => {
+                return Err(self.err(
+                    n,
+                    format!(
+                        "a monomial of degree {k}: degrees from {} to {} are accepted",
+                        DEGREES.start(),
+                        DEGREES.end()
+                    ),
+                ));
+            }
+            Some(EnergyFault::TooLarge(d)) => {
+                return Err(self.err(
+                    n,
+                    format!(
+                        "the energy function is {:e} J at {d} s, above the most a movement may \
+                         take ({MAX_ENERGY:e} J)",
+                        terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>()
+                    ),
+                ));
+            }
+            Some(EnergyFault::Negative(d)) => {
+                return Err(self
+                    .err(
+                        n,
+                        format!(
+                            "the energy function is negative at {d:.4} s ({:.6} J): a movement \
+                             cannot give energy back over its whole duration",
+                            terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>()
+                        ),
+                    )
+                    .with_note(
+                        "energies in the dataset are per movement, in J, and never below 0",
+                    ));
             }
         }
         Ok(terms)

@@ -66,32 +66,43 @@ pub fn identifier(name: &str, taken: &HashSet<String>) -> String {
         .unwrap_or(id)
 }
 
+/// Whether `name` is an identifier already (letters, digits and `_`, not starting with a
+/// digit).
+fn is_identifier(name: &str) -> bool {
+    !name.is_empty()
+        && !name.starts_with(|c: char| c.is_ascii_digit())
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Identifiers for `names`, in order: a name that is an identifier keeps it (its first
+/// occurrence), so that it means the same thing in the dataset and in the cell; the others
+/// are made into identifiers that none of those take.
+pub fn identifiers<'a>(names: impl IntoIterator<Item = &'a str> + Clone) -> Vec<String> {
+    let mut taken: HashSet<String> = HashSet::new();
+    let mut kept = vec![false; names.clone().into_iter().count()];
+    for (i, n) in names.clone().into_iter().enumerate() {
+        if is_identifier(n) && taken.insert(n.to_string()) {
+            kept[i] = true;
+        }
+    }
+    let mut out = Vec::with_capacity(kept.len());
+    for (i, n) in names.into_iter().enumerate() {
+        if kept[i] {
+            out.push(n.to_string());
+        } else {
+            let id = identifier(n, &taken);
+            taken.insert(id.clone());
+            out.push(id);
+        }
+    }
+    out
+}
+
 /// Robot names and, per robot, mode names as identifiers.
 fn names(cell: &CyclicCell) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut taken = HashSet::new();
-    let robots: Vec<String> = cell
-        .robots
-        .iter()
-        .map(|r| {
-            let id = identifier(&r.name, &taken);
-            taken.insert(id.clone());
-            id
-        })
-        .collect();
-    let modes = cell
-        .robots
-        .iter()
-        .map(|r| {
-            let mut taken = HashSet::new();
-            r.modes
-                .iter()
-                .map(|m| {
-                    let id = identifier(&m.name, &taken);
-                    taken.insert(id.clone());
-                    id
-                })
-                .collect()
-        })
+    let robots = identifiers(cell.robots.iter().map(|r| r.name.as_str()));
+    let modes = (cell.robots.iter())
+        .map(|r| identifiers(r.modes.iter().map(|m| m.name.as_str())))
         .collect();
     (robots, modes)
 }
@@ -594,6 +605,16 @@ fn dynamic_fields(r: &CyclicRobot) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_name_that_is_an_identifier_keeps_it_whatever_comes_first() {
+        // `R x` would become `R_x`, the name of the next robot.
+        assert_eq!(
+            identifiers(["R x", "R_x", "R_x"]),
+            ["R_x_2", "R_x", "R_x_3"]
+        );
+        assert_eq!(identifiers(["a", "a b", "a_b"]), ["a", "a_b_2", "a_b"]);
+    }
 
     #[test]
     fn identifiers_are_words_and_unique() {

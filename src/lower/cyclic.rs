@@ -140,6 +140,17 @@ pub enum Issue {
         /// The function.
         span: Span,
     },
+    /// An energy function above the most a movement may take, or below zero.
+    EnergyRange {
+        /// Where it is out of range, s.
+        at: f64,
+        /// Its value there, J.
+        value: f64,
+        /// True: negative; false: too large.
+        negative: bool,
+        /// The function.
+        span: Span,
+    },
     /// A whole number out of its range (`id`, `height`).
     Integer {
         /// As written.
@@ -186,6 +197,7 @@ impl Issue {
             Issue::Stranded { .. } => "cyclic-stranded",
             Issue::NotFinite { .. } => "cyclic-not-finite",
             Issue::NotConvex { .. } => "cyclic-not-convex",
+            Issue::EnergyRange { .. } => "cyclic-energy-range",
             Issue::Integer { .. } => "cyclic-integer",
             Issue::AltKind { .. } => "cyclic-alternative-kind",
             Issue::PairOfLocations { .. } => "cyclic-pair-of-locations",
@@ -341,6 +353,28 @@ impl Issue {
                 "cellc's MILP takes a movement's energy as the epigraph of a convex \
                  piecewise-linear function",
             ),
+            Issue::EnergyRange {
+                at,
+                value,
+                negative: true,
+                span,
+            } => Diagnostic::error(
+                format!("this energy function is negative at {at:.4} s ({value:.6} J)"),
+                *span,
+            )
+            .with_label("below 0 J")
+            .with_note("a movement's energy is what it takes, in J, and never below 0"),
+            Issue::EnergyRange {
+                at, value, span, ..
+            } => Diagnostic::error(
+                format!(
+                    "this energy function is {value:e} J at {at} s, above the most a movement \
+                     may take ({:e} J)",
+                    crate::model::cyclic::MAX_ENERGY
+                ),
+                *span,
+            )
+            .with_label("too large"),
             Issue::Integer { text, range, span } => {
                 Diagnostic::error(format!("`{text}` is out of range: {range}"), *span)
                     .with_label("this number")
@@ -604,7 +638,19 @@ fn cell_block(
                         }
                         ast::CycleExpr::Absolute(q) => {
                             let v = c.sink.scalar(q, Quantity::Time);
-                            c.sink.positive(v, q.span, "the period")
+                            match c.sink.positive(v, q.span, "the period") {
+                                Some(p) if p > crate::model::MAX_CYCLE => {
+                                    c.sink.error(super::Error::Bound {
+                                        what: "the period",
+                                        bound: crate::model::MAX_CYCLE_TEXT,
+                                        why: crate::model::MAX_CYCLE_WHY,
+                                        value: p,
+                                        span: q.span,
+                                    });
+                                    None
+                                }
+                                v => v,
+                            }
                         }
                     });
                 }
@@ -1052,6 +1098,19 @@ fn energy_function(c: &mut Cyc, e: &ast::EnergySpec) -> Option<Poly> {
             c.issue(Issue::NotConvex { at, span: *span });
             return None;
         }
+        Some(f @ (EnergyFault::Negative(at) | EnergyFault::TooLarge(at))) => {
+            let value = terms.iter().map(|&(k, c)| c * at.powi(k)).sum();
+            let negative = matches!(f, EnergyFault::Negative(_));
+            c.issue(Issue::EnergyRange {
+                at,
+                value,
+                negative,
+                span: *span,
+            });
+            return None;
+        }
+        // poly_terms refused the degree already (the same range).
+        Some(EnergyFault::Degree(_)) => return None,
     }
     Some((lo, hi, terms))
 }

@@ -555,12 +555,23 @@ fn lower_settings(lw: &mut Lower, c: &ast::CellBlock, s: &mut Settings) {
                     }
                     ast::CycleExpr::Absolute(q) => {
                         let v = lw.sink.scalar(q, Quantity::Time);
-                        lw.sink
-                            .positive(v, q.span, "the cycle bound")
-                            .map(|seconds| CycleBound::Absolute {
+                        let v = lw.sink.positive(v, q.span, "the cycle bound");
+                        match v {
+                            Some(seconds) if seconds > crate::model::MAX_CYCLE => {
+                                lw.sink.error(Error::Bound {
+                                    what: "the cycle bound",
+                                    bound: crate::model::MAX_CYCLE_TEXT,
+                                    why: crate::model::MAX_CYCLE_WHY,
+                                    value: seconds,
+                                    span: q.span,
+                                });
+                                None
+                            }
+                            v => v.map(|seconds| CycleBound::Absolute {
                                 seconds,
                                 span: q.span,
-                            })
+                            }),
+                        }
                     }
                 };
             }

@@ -140,6 +140,40 @@ fn normalise(terms: impl IntoIterator<Item = (ColId, f64)>) -> Vec<(ColId, f64)>
     out
 }
 
+/// The longest name (in bytes) a column, a row or an origin keeps whole. Names are made from
+/// the input's names, once per column: a robot named with 190 000 characters would otherwise
+/// cost 190 kB per column, gigabytes for one cell.
+pub const NAME_MAX: usize = 160;
+
+/// `name` itself when it is at most [`NAME_MAX`] bytes; otherwise its first and last 64 bytes
+/// or less (whole characters) around `~` and the 16 hex digits of its FNV-1a hash, at most 146
+/// bytes, so that names that differ anywhere still differ (but for a 2^-64 chance), and the
+/// same name always gives the same result. Also what file names made from names go through.
+pub fn bounded_name(name: String) -> String {
+    if name.len() <= NAME_MAX {
+        return name;
+    }
+    let hash = name.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    let mut head = 64;
+    while !name.is_char_boundary(head) {
+        head -= 1;
+    }
+    let mut tail = name.len() - 64;
+    while !name.is_char_boundary(tail) {
+        tail += 1;
+    }
+    format!("{}~{hash:016x}~{}", &name[..head], &name[tail..])
+}
+
+fn bounded_origin(mut o: Origin) -> Origin {
+    if o.label.len() > NAME_MAX {
+        o.label = bounded_name(std::mem::take(&mut o.label));
+    }
+    o
+}
+
 impl Problem {
     /// An empty problem.
     pub fn new(name: impl Into<String>) -> Self {
@@ -163,11 +197,11 @@ impl Problem {
             _ => (lower, upper),
         };
         self.columns.push(Column {
-            name: name.into(),
+            name: bounded_name(name.into()),
             kind,
             lower,
             upper,
-            origin,
+            origin: bounded_origin(origin),
         });
         ColId(self.columns.len() - 1)
     }
@@ -182,11 +216,11 @@ impl Problem {
         origin: Origin,
     ) -> RowId {
         self.rows.push(Row {
-            name: name.into(),
+            name: bounded_name(name.into()),
             terms: normalise(terms),
             sense,
             rhs,
-            origin,
+            origin: bounded_origin(origin),
         });
         RowId(self.rows.len() - 1)
     }

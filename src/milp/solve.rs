@@ -476,7 +476,10 @@ impl Problem {
             nodes: 0,
         };
         if opts.interrupt.as_ref().is_some_and(Interrupt::is_requested) {
-            return Ok(fail(SolveStatus::StoppedNoSolution(Limit::Interrupt)));
+            let stopped = SolveStatus::StoppedNoSolution(Limit::Interrupt);
+            return Ok(self
+                .completed_start(start, stopped)
+                .unwrap_or_else(|| fail(stopped)));
         }
         let Ok(mut model) = self.to_highs().try_optimise(HSense::Minimise) else {
             return Ok(fail(SolveStatus::Error));
@@ -521,6 +524,11 @@ impl Problem {
             };
         }
         if !status.has_solution() {
+            if let SolveStatus::StoppedNoSolution(Limit::Interrupt | Limit::Time) = status {
+                return Ok(self
+                    .completed_start(start, status)
+                    .unwrap_or_else(|| fail(status)));
+            }
             return Ok(fail(status));
         }
         let mut nodes: i64 = 0;
@@ -553,6 +561,56 @@ impl Problem {
             values,
             seconds: t.elapsed().as_secs_f64(),
             nodes: u64::try_from(nodes).unwrap_or(0),
+        })
+    }
+
+    /// A solve stopped (`stopped`) before HiGHS took `start` as its incumbent: the start
+    /// itself, when it gives every integer column. Its integers are fixed and the continuous
+    /// columns solved as an LP; the bound is the LP relaxation's, a proven one. `None` when
+    /// the start is partial in the integers or infeasible. Both LPs run to the end: they are
+    /// the small part of a MILP's work, and what a stopped run has to show.
+    fn completed_start(
+        &self,
+        start: &[(super::ColId, f64)],
+        stopped: SolveStatus,
+    ) -> Option<MilpSolution> {
+        let mut given = vec![None; self.columns.len()];
+        for &(c, v) in start {
+            *given.get_mut(c.0)? = Some(v);
+        }
+        let lp_opts = SolveOptions {
+            threads: Some(1),
+            ..SolveOptions::default()
+        };
+        let mut fixed = self.clone();
+        let mut relaxed = self.clone();
+        for (j, col) in fixed.columns.iter_mut().enumerate() {
+            if col.kind != VarKind::Continuous {
+                let v = given[j]?.round().clamp(col.lower, col.upper);
+                (col.lower, col.upper, col.kind) = (v, v, VarKind::Continuous);
+                relaxed.columns[j].kind = VarKind::Continuous;
+            }
+        }
+        let sol = fixed.solve_limited(&lp_opts, &[], None).ok()?;
+        if sol.status != SolveStatus::Optimal {
+            return None;
+        }
+        let bound = (relaxed.solve_limited(&lp_opts, &[], None).ok())
+            .filter(|b| b.status == SolveStatus::Optimal)
+            .map_or(f64::NEG_INFINITY, |b| b.objective.min(sol.objective));
+        let gap = (sol.objective - bound) / sol.objective.abs().max(1e-9);
+        Some(MilpSolution {
+            status: match stopped {
+                SolveStatus::StoppedNoSolution(l) => SolveStatus::Stopped(l),
+                s => s,
+            },
+            bound,
+            gap: if gap.is_finite() {
+                gap.max(0.0)
+            } else {
+                f64::INFINITY
+            },
+            ..sol
         })
     }
 

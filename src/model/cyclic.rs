@@ -204,23 +204,79 @@ impl Movement {
 /// Samples of an energy function's second derivative checked for convexity.
 pub const CONVEXITY_SAMPLES: usize = 64;
 
+/// The degrees a movement's energy function may have: `-9..=9`, as a `given` energy of an
+/// ordinary cell.
+pub const DEGREES: std::ops::RangeInclusive<i32> = -9..=9;
+
+/// The most energy a movement may take, J: the largest value the ordinary cell's units accept
+/// (`SI_RANGE`). Beyond it the MILP's coefficients leave what HiGHS solves reliably.
+pub const MAX_ENERGY: f64 = 1e12;
+
 /// Why `E(d) = Σ c_k d^k` cannot be a movement's energy function on `[min, max]` (the MILP's
-/// epigraph needs it finite and convex), checked the same way by every front end.
+/// epigraph needs it finite and convex; an energy is never negative), checked the same way by
+/// every front end.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EnergyFault {
+    /// A degree outside [`DEGREES`].
+    Degree(i32),
     /// Not finite at `min` or `max`.
     NotFinite,
+    /// Above [`MAX_ENERGY`] at this duration, s.
+    TooLarge(f64),
+    /// Below zero at this duration, s (its minimum on the range).
+    Negative(f64),
     /// Its second derivative is negative at this duration, s (sampled at
     /// [`CONVEXITY_SAMPLES`] + 1 evenly spread durations).
     NotConvex(f64),
 }
 
-/// Checks `terms` (pairs `(k, c_k)`) on `[min, max]`.
+/// Checks `terms` (pairs `(k, c_k)`) on `[min, max]`: the degrees, finite at both ends,
+/// convex, at most [`MAX_ENERGY`] (a convex function is largest at an end) and not negative
+/// at its minimum.
 pub fn energy_fault(terms: &[(i32, f64)], min: f64, max: f64) -> Option<EnergyFault> {
+    if let Some(&(k, _)) = terms.iter().find(|(k, _)| !DEGREES.contains(k)) {
+        return Some(EnergyFault::Degree(k));
+    }
     let value = |d: f64| terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>();
     if !(value(min).is_finite() && value(max).is_finite()) {
         return Some(EnergyFault::NotFinite);
     }
+    if let Some(f) = convexity_fault(terms, min, max) {
+        return Some(f);
+    }
+    if let Some(&d) = [min, max].iter().find(|&&d| value(d) > MAX_ENERGY) {
+        return Some(EnergyFault::TooLarge(d));
+    }
+    let low = convex_minimum(&value, min, max);
+    let scale = value(min).abs().max(value(max).abs());
+    (value(low) < -1e-9 * (1.0 + scale)).then_some(EnergyFault::Negative(low))
+}
+
+/// The minimiser of a convex `f` on `[a, b]` (golden-section search to 1e-12 of the range).
+fn convex_minimum(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let tol = 1e-12 * (b - a).abs();
+    for _ in 0..200 {
+        if b - a <= tol {
+            break;
+        }
+        let (x1, x2) = (b - g * (b - a), a + g * (b - a));
+        if f(x1) <= f(x2) {
+            b = x2;
+        } else {
+            a = x1;
+        }
+    }
+    let m = 0.5 * (a + b);
+    [a, m, b]
+        .into_iter()
+        .fold(m, |best, x| if f(x) < f(best) { x } else { best })
+}
+
+/// [`EnergyFault::NotConvex`] at the first sampled duration with a negative second derivative.
+fn convexity_fault(terms: &[(i32, f64)], min: f64, max: f64) -> Option<EnergyFault> {
+    let value = |d: f64| terms.iter().map(|&(k, c)| c * d.powi(k)).sum::<f64>();
     let second = |d: f64| {
         terms
             .iter()

@@ -119,8 +119,13 @@ pub struct Check {
 pub struct Cycle {
     /// The bound the schedule was optimised under.
     pub bound_s: Num,
-    /// The minimum cycle time (every duration at T0).
+    /// The minimum cycle time (every duration at T0): the shortest cycle found, which is the
+    /// minimum only when `minimum_status` is `optimal`.
     pub minimum_s: Num,
+    /// The proven lower bound on the minimum cycle time (`minimum_s` when optimal).
+    pub minimum_bound_s: Num,
+    /// How the minimum-cycle solve ended (`optimal`, or the limit that stopped it).
+    pub minimum_status: SolveStatus,
     /// The schedule's cycle time (at most `bound_s`).
     pub time_s: Num,
 }
@@ -273,6 +278,8 @@ pub fn results(
         cycle: Cycle {
             bound_s: Num(s.bound),
             minimum_s: Num(s.min_cycle.seconds),
+            minimum_bound_s: Num(s.min_cycle.bound),
+            minimum_status: s.min_cycle.status,
             time_s: Num(s.cycle),
         },
         energy: Energy {
@@ -355,8 +362,13 @@ fn robots(cell: &Cell, s: &Schedule) -> Vec<RobotEnergy> {
 pub struct Sweep {
     /// The cell's name.
     pub cell: String,
-    /// The minimum cycle time, s.
+    /// The minimum cycle time, s: the shortest cycle found, the minimum only when
+    /// `minimum_status` is `optimal` (the bounds are ratios of it).
     pub minimum_s: Num,
+    /// The proven lower bound on the minimum cycle time, s.
+    pub minimum_bound_s: Num,
+    /// How the minimum-cycle solve ended.
+    pub minimum_status: SolveStatus,
     /// One per bound, in increasing order.
     pub points: Vec<SweepPoint>,
     /// [`SWEEP_SCHEMA`].

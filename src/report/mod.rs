@@ -62,6 +62,36 @@ pub fn printable(s: &str) -> String {
         .collect()
 }
 
+/// The widest a name column of a table grows: longer names overflow their column instead of
+/// widening every row (a name of 65 536 characters would otherwise make each row that wide,
+/// and `format!` refuses widths above `u16::MAX`).
+pub const NAME_COLUMN_MAX: usize = 48;
+
+/// The width of a name column: the longest of `names` (in characters), at least `min`, at
+/// most [`NAME_COLUMN_MAX`].
+pub fn name_column<'a>(names: impl IntoIterator<Item = &'a str>, min: usize) -> usize {
+    let longest = names.into_iter().map(|n| n.chars().count()).max();
+    longest.unwrap_or(0).clamp(min, NAME_COLUMN_MAX.max(min))
+}
+
+/// "minimum cycle time 12.800 s" when proven; otherwise what is known: "minimum cycle time at
+/// most 16.400 s (at least 15.100 s proven; node_limit)".
+pub fn minimum_text(mc: &crate::schedule::MinCycle) -> String {
+    if mc.status == crate::milp::SolveStatus::Optimal {
+        return format!("minimum cycle time {:.3} s", mc.seconds);
+    }
+    let proven = if mc.bound.is_finite() && mc.bound > 0.0 {
+        format!("at least {:.3} s proven", mc.bound)
+    } else {
+        "no lower bound proven".to_string()
+    };
+    format!(
+        "minimum cycle time at most {:.3} s ({proven}; {})",
+        mc.seconds,
+        mc.status.as_str()
+    )
+}
+
 /// `1 zone`, `2 zones`.
 pub fn plural(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })

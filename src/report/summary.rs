@@ -62,7 +62,7 @@ pub fn cell_summary(cell: &Cell) -> String {
 
 /// One line per robot: its model, joints, operations and tasks.
 fn robot_lines(s: &mut String, cell: &Cell) {
-    let width = cell.robots.iter().map(|r| r.name.len()).max().unwrap_or(0);
+    let width = super::name_column(cell.robots.iter().map(|r| r.name.as_str()), 0);
     for (i, r) in cell.robots.iter().enumerate() {
         let source = match &r.source {
             RobotSource::Builtin { name } => format!("built-in {name}"),

@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 use super::json::{self, Num, PerScaling, SweepStatus};
 use super::plot::{Dash, LineChart, Series};
 use crate::model::Scaling;
+use crate::schedule::MinCycle;
 
 /// One point of the sweep.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,10 +56,10 @@ pub const SCALINGS: [Scaling; 3] = [Scaling::None, Scaling::Linear, Scaling::Dyn
 /// The terminal table: energy per scaling at each bound, and the savings against no scaling.
 /// When the cell has process steps, also their energy and the savings without it (the part of
 /// the energy that scaling can change).
-pub fn table(cell: &str, minimum: f64, points: &[Point]) -> String {
+pub fn table(cell: &str, minimum: &MinCycle, points: &[Point]) -> String {
     let process = points.iter().any(Point::has_process);
     let mut table = String::new();
-    let _ = writeln!(table, "cell \"{cell}\": minimum cycle time {minimum:.3} s");
+    let _ = writeln!(table, "cell \"{cell}\": {}", super::minimum_text(minimum));
     let _ = write!(
         table,
         "{:>7}  {:>10}  {:>12}  {:>12}  {:>12}  {:>9}  {:>9}",
@@ -155,10 +156,12 @@ pub fn plot_svg(title: &str, points: &[Point]) -> String {
 }
 
 /// The sweep as `sweep.json`.
-pub fn document(cell: &str, minimum: f64, points: &[Point]) -> json::Sweep {
+pub fn document(cell: &str, minimum: &MinCycle, points: &[Point]) -> json::Sweep {
     json::Sweep {
         cell: cell.to_string(),
-        minimum_s: Num(minimum),
+        minimum_s: Num(minimum.seconds),
+        minimum_bound_s: Num(minimum.bound),
+        minimum_status: minimum.status,
         points: (points.iter())
             .map(|p| json::SweepPoint {
                 bound_s: Num(p.bound),

@@ -48,16 +48,21 @@ fn header(o: &mut String, cell: &Cell, s: &Schedule, scaling: Scaling) {
     );
     let _ = writeln!(
         o,
-        "minimum cycle time {} s; bound {} s ({:.1} % of minimum); cycle time {} s",
-        s3(s.min_cycle.seconds),
+        "{}; bound {} s ({:.1} % of {}); cycle time {} s",
+        super::minimum_text(&s.min_cycle),
         s3(s.bound),
         100.0 * s.bound / s.min_cycle.seconds.max(1e-12),
+        if s.min_cycle.status == crate::milp::SolveStatus::Optimal {
+            "minimum"
+        } else {
+            "the shortest cycle found"
+        },
         s3(s.cycle)
     );
     let _ = writeln!(
         o,
         "MILP: {} ({} integer), {}, {} ({} decided by precedence); \
-         {}: objective {:.3} J, best bound {:.3} J, gap {:.4} %, {:.2} s",
+         {}: objective {:.3} J, best bound {}, gap {}, {:.2} s",
         super::plural(p.columns.len(), "column", "columns"),
         p.num_integer(),
         super::plural(p.rows.len(), "row", "rows"),
@@ -65,8 +70,16 @@ fn header(o: &mut String, cell: &Cell, s: &Schedule, scaling: Scaling) {
         super::plural(s.compiled.decided_pairs, "pair", "pairs"),
         s.status.as_str(),
         s.objective,
-        s.best_bound,
-        100.0 * s.gap,
+        if s.best_bound.is_finite() {
+            format!("{:.3} J", s.best_bound)
+        } else {
+            "none proven".to_string()
+        },
+        if s.gap.is_finite() {
+            format!("{:.4} %", 100.0 * s.gap)
+        } else {
+            "unknown".to_string()
+        },
         s.seconds
     );
     let (werr, wrel) = s.worst_pwl_error();
@@ -80,11 +93,12 @@ fn header(o: &mut String, cell: &Cell, s: &Schedule, scaling: Scaling) {
 
 /// One row per operation, by robot, then start.
 fn operations(o: &mut String, cell: &Cell, s: &Schedule) {
-    let w = (cell.operations.iter())
-        .map(|op| op.qualified_name().len())
-        .max()
-        .unwrap_or(9)
-        .max(9);
+    let names: Vec<String> = cell
+        .operations
+        .iter()
+        .map(|op| op.qualified_name())
+        .collect();
+    let w = super::name_column(names.iter().map(String::as_str), 9);
     let _ = writeln!(
         o,
         "{:<w$}  {:>9}  {:>9}  {:>9}  {:>9}  {:>11}",

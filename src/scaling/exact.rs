@@ -517,7 +517,7 @@ impl ExactModel {
                 break;
             }
         }
-        let Some((motion_energy, beta, slope, bound)) = best else {
+        let Some((mut motion_energy, mut beta, slope, bound)) = best else {
             return Err(ExactError::Solver {
                 status: "the limit rows did not settle".into(),
             });
@@ -530,8 +530,17 @@ impl ExactModel {
         } else {
             bound
         };
-        let timing = Timing::from_beta(&self.tau, &beta);
-        let motion_duration = timing.duration();
+        let mut timing = Timing::from_beta(&self.tau, &beta);
+        // The solver meets the duration row within its tolerance: a motion that much longer
+        // than t_f is sped up to end at t_f exactly (β scales with the inverse square of the
+        // time), and its energy is that of the profile exported.
+        if timing.duration() > limit && limit > 0.0 {
+            let k = (timing.duration() / limit).powi(2);
+            beta.iter_mut().for_each(|b| *b *= k);
+            motion_energy = self.energy_of(&beta);
+            timing = Timing::from_beta(&self.tau, &beta);
+        }
+        let motion_duration = timing.duration().min(limit);
         // The exported trajectory waits at the end pose for whatever the motion leaves of t_f
         // (nothing but the solver's tolerance when the duration row binds).
         let wait = (limit - motion_duration).max(0.0);
@@ -967,7 +976,7 @@ pub struct ExactTrace {
 pub fn trace(s: &OperationScaling, sol: &ExactSolution, period: f64) -> ExactTrace {
     use crate::trajectory::export::{self, Sampled};
     let dof = s.robot.dof();
-    let total = sol.limit.max(sol.motion_duration);
+    let total = sol.limit;
     let times = super::trace::ticks(total, period);
     let mut motion = Sampled::default();
     let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);

@@ -120,6 +120,12 @@ pub enum ScheduleError {
         /// What binds.
         binding: Option<Binding>,
     },
+    /// The bound is longer than [`crate::model::MAX_CYCLE`] (a percentage of the minimum that
+    /// reaches beyond it).
+    BoundTooLong {
+        /// The bound, s.
+        bound: f64,
+    },
     /// The precedences force two tasks of one robot to interleave, or HiGHS found no schedule
     /// even at the serial horizon.
     Unschedulable {
@@ -249,6 +255,14 @@ impl ScheduleError {
                 .with_hint(format!("use `cycle <= {:.3} s` or more", minimum));
                 binding_notes(d, cell, binding.as_ref())
             }
+            ScheduleError::BoundTooLong { bound } => Diagnostic::error(
+                format!(
+                    "cycle bound {bound:.3e} s is too long: it must be {}",
+                    crate::model::MAX_CYCLE_TEXT
+                ),
+                cycle_span,
+            )
+            .with_hint(crate::model::MAX_CYCLE_WHY),
             ScheduleError::Unschedulable { status } => Diagnostic::error(
                 format!("the cell cannot be scheduled (solver: {status})"),
                 cell.settings.span,

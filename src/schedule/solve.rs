@@ -216,6 +216,9 @@ pub fn solve_at(
     mc: &MinCycle,
     opts: &ScheduleOptions,
 ) -> Result<Schedule, ScheduleError> {
+    if bound.is_nan() || bound > crate::model::MAX_CYCLE {
+        return Err(ScheduleError::BoundTooLong { bound });
+    }
     let below = || ScheduleError::BelowMinimum {
         bound,
         minimum: mc.seconds,

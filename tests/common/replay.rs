@@ -206,3 +206,153 @@ pub fn mutants(text: &str, budget: usize) -> Vec<(String, String)> {
     }
     out
 }
+
+/// What the front end made of a cyclic `.cell` text, or `Err` when a rejection has no
+/// positioned diagnostic. An ordinary cell is `Ok(None)`.
+pub fn cyclic_front(
+    name: &str,
+    text: &str,
+) -> Result<Option<cellc::model::cyclic::CyclicCell>, String> {
+    let _ = cellc::format::format(text, cellc::span::FileId(0));
+    match cellc::lower::load_any_str(name, text) {
+        Ok(cellc::lower::AnyCell::Cyclic(cell, _)) => Ok(Some(cell)),
+        Ok(cellc::lower::AnyCell::Ordinary(..)) => Ok(None),
+        Err(f) => positioned(&f.sources, &f.diagnostics()).map(|()| None),
+    }
+}
+
+/// `Ok` when at least one of `diags` points into the sources (rendering them on the way).
+fn positioned(
+    sources: &cellc::span::SourceMap,
+    diags: &[cellc::diagnostic::Diagnostic],
+) -> Result<(), String> {
+    let _ = cellc::diagnostic::render(sources, diags);
+    if diags.iter().any(|d| d.primary.is_some()) {
+        Ok(())
+    } else {
+        Err(format!(
+            "rejected without a position: {:?}",
+            diags.iter().map(|d| &d.message).collect::<Vec<_>>()
+        ))
+    }
+}
+
+/// A dataset's text: parsed, and every instance (at most `max`) written as a cyclic `.cell`
+/// that must read back as the instance (`import`'s promise). The instances, or `Err` naming
+/// a rejection without a position or a round trip that differs.
+pub fn dataset_front(
+    name: &str,
+    text: &str,
+    max: usize,
+) -> Result<Vec<cellc::model::cyclic::CyclicCell>, String> {
+    use cellc::import::write;
+    let data = match cellc::import::parse_dataset(name, text.to_string()) {
+        Ok(d) => d,
+        Err(e) => return positioned(&e.sources, &e.diagnostics).map(|()| Vec::new()),
+    };
+    for (k, cell) in data.instances.iter().take(max).enumerate() {
+        let origin = write::Origin {
+            file: name.to_string(),
+            index: k,
+            ..write::Origin::default()
+        };
+        let Ok(cell_text) = write::to_cell(cell, &origin) else {
+            continue;
+        };
+        match cyclic_front("imported.cell", &cell_text)? {
+            Some(back) => {
+                let diff = write::differences(&write::as_written(cell), &back);
+                if !diff.is_empty() {
+                    return Err(format!("instance {k} reads back differently: {diff:?}"));
+                }
+            }
+            None => return Err(format!("instance {k} did not read back as a cyclic cell")),
+        }
+    }
+    Ok(data.instances)
+}
+
+/// Cyclic cells larger than this skip [`cyclic_pipeline`].
+pub const MAX_CYCLIC_ACTIVITIES: usize = 120;
+
+/// A bounded solve of a cyclic cell (2 s): errors are values; a schedule's energy, objective
+/// and bound must be finite, the energy not negative, and the checker must accept it.
+pub fn cyclic_pipeline(cell: &cellc::model::cyclic::CyclicCell) -> Result<(), String> {
+    use cellc::schedule::cyclic::{CyclicOptions, solve};
+    let acts: usize = cell
+        .robots
+        .iter()
+        .map(|r| r.statics.len() + r.dynamics.len())
+        .sum();
+    if acts > MAX_CYCLIC_ACTIVITIES {
+        return Ok(());
+    }
+    let mut opts = CyclicOptions::default();
+    opts.solver.time_limit = Some(2.0);
+    opts.solver.threads = Some(1);
+    let Ok(r) = solve(cell, &opts) else {
+        return Ok(());
+    };
+    let Some(check) = &r.check else {
+        return Ok(());
+    };
+    if !(check.energy.is_finite() && check.energy >= -1e-6) {
+        return Err(format!("a schedule of energy {}", check.energy));
+    }
+    if !(r.objective.is_finite() && r.bound <= r.objective + 1e-6 * r.objective.abs().max(1.0)) {
+        return Err(format!("objective {} with bound {}", r.objective, r.bound));
+    }
+    if !check.ok() {
+        return Err(format!(
+            "the checker rejects the schedule: {:?}",
+            check.violations
+        ));
+    }
+    Ok(())
+}
+
+/// Mutants of an XML text, as [`mutants`] but with the numbers inside attribute values too
+/// (where a dataset keeps its ids, degrees and coefficients), and elements deleted.
+pub fn xml_mutants(text: &str, budget: usize) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let b = text.as_bytes();
+    let mut nums = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        let starts = (b[i].is_ascii_digit() || b[i] == b'-')
+            && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_'));
+        if starts {
+            let s = i;
+            i += 1;
+            while i < b.len() && (b[i].is_ascii_digit() || b"eE.+-".contains(&b[i])) {
+                i += 1;
+            }
+            if text[s..i].parse::<f64>().is_ok() {
+                nums.push((s, i - s));
+            }
+        } else {
+            i += 1;
+        }
+    }
+    let per = (budget / 2).max(VALUES.len());
+    let values = ["0", "-1", "1e15", "1e-300", "NaN", "100", "4294967296"];
+    let stride = (nums.len() * values.len()).div_ceil(per).max(1);
+    for (k, &(at, len)) in nums.iter().enumerate().step_by(stride) {
+        let v = values[k % values.len()];
+        let t = format!("{}{v}{}", &text[..at], &text[at + len..]);
+        out.push((format!("number {} at {at} -> {v}", &text[at..at + len]), t));
+    }
+    let opens: Vec<usize> = text.match_indices('<').map(|(i, _)| i).collect();
+    let stride = opens.len().div_ceil(per / 2 + 1).max(1);
+    for &s in opens.iter().step_by(stride) {
+        let Some(len) = text[s..].find('>') else {
+            continue;
+        };
+        let e = s + len + 1;
+        out.push((
+            format!("tag {:?} deleted", &text[s..e]),
+            format!("{}{}", &text[..s], &text[e..]),
+        ));
+    }
+    out
+}
