@@ -52,7 +52,9 @@ fn json_rows_are_reproducible_and_agree_with_the_table() {
         .map(|a| a["duration_s"].as_f64().expect("duration"))
         .sum();
     assert!((period - 10.0).abs() < 1e-6, "{period}");
-    assert_eq!(acts[0]["mode"], "brakes");
+    let (robot, mode) = (&acts[0]["robot"], &acts[0]["mode"]);
+    let modes = &row["modes"][robot.as_u64().expect("robot index") as usize];
+    assert_eq!(modes[mode.as_u64().expect("mode index") as usize], "brakes");
     assert_eq!(acts[0]["lid"], 1);
     let table = cellc(&["solve", f]);
     let (out, _) = text(&table);

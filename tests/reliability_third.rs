@@ -100,7 +100,7 @@ fn memory_for_names_does_not_grow_with_names_times_activities() {
     let first = xml.find("<robot>").unwrap();
     let at = first + xml[first..].find("<name>").unwrap() + "<name>".len();
     let end = at + xml[at..].find("</name>").unwrap();
-    let long = format!("{}{}{}", &xml[..at], "R".repeat(190_000), &xml[end..]);
+    let long_xml = format!("{}{}{}", &xml[..at], "R".repeat(190_000), &xml[end..]);
     let bytes = |text: &str| {
         let data = cellc::import::parse_dataset("x.xml", text.to_string()).expect("parses");
         let tol = Pwl::Tolerance(cellc::model::PwlTolerance::Relative(0.001));
@@ -119,7 +119,7 @@ fn memory_for_names_does_not_grow_with_names_times_activities() {
         (cols + rows, p.columns.len() + p.rows.len())
     };
     let (short, n) = bytes(&xml);
-    let (long, m) = bytes(&long);
+    let (long, m) = bytes(&long_xml);
     assert_eq!(n, m);
     // At most two bounded names (name and origin) of 146 bytes per column and row.
     assert!(
@@ -131,6 +131,20 @@ fn memory_for_names_does_not_grow_with_names_times_activities() {
     assert!(
         long < 190_000 * n / 10,
         "{long} bytes for {n} columns and rows"
+    );
+    // The `--json` document writes each name once, not once per activity (it was 6.7 MB).
+    let doc = |xml: &str, name: &str| {
+        let f = tmp(name);
+        std::fs::write(&f, xml).unwrap();
+        let o = run(&["solve", f.to_str().unwrap(), "--json", "--node-limit", "50"]);
+        let _ = std::fs::remove_file(&f);
+        o.stdout.len()
+    };
+    let short_doc = doc(&xml, "short.xml");
+    let long_doc = doc(&long_xml, "long.xml");
+    assert!(
+        long_doc <= short_doc + 190_000 + 1000,
+        "{long_doc} bytes against {short_doc}"
     );
 }
 
@@ -475,6 +489,40 @@ fn the_command_line_and_the_file_share_their_ranges() {
         e.contains("long-cycle.xml:") && e.contains("production cycle time"),
         "{e}"
     );
+    let _ = std::fs::remove_file(&f);
+    // A power beyond the units' range is refused with its position; a longest duration of
+    // 1e20 s (no activity outlasts the 8-s period) solves as the instance itself does.
+    let f = tmp("power.xml");
+    std::fs::write(
+        &f,
+        xml.replacen(
+            r#"input_power="200""#,
+            r#"input_power="1000000000000000""#,
+            1,
+        ),
+    )
+    .unwrap();
+    let o = run(&["solve", f.to_str().unwrap()]);
+    let e = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("power.xml:") && e.contains("above the most"),
+        "{e}"
+    );
+    let energy = |x: &str| {
+        std::fs::write(&f, x).unwrap();
+        let o = run(&["solve", f.to_str().unwrap(), "--json"]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["instances"][0]["energy_j"].as_f64().expect("an energy")
+    };
+    let long = xml.replacen(
+        "<max-duration>30</max-duration>",
+        "<max-duration>100000000000000000000</max-duration>",
+        1,
+    );
+    assert_ne!(long, xml);
+    assert!((energy(&long) - energy(&xml)).abs() < 1e-6);
     let _ = std::fs::remove_file(&f);
     let o = run(&["solve", "examples/two-robots.cell", "--threads", "auto"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));

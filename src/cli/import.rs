@@ -175,6 +175,11 @@ pub struct Row {
     pub first_schedule_s: Option<Num>,
     /// The incumbent and the bound over the run, a point at each improvement.
     pub trace: Vec<TraceRow>,
+    /// The robots' names, in the dataset's order: [`Activity::robot`] indexes them (a name is
+    /// written once, not once per activity).
+    pub robot_names: Vec<String>,
+    /// Per robot, its power modes' names: [`Activity::mode`] indexes them.
+    pub modes: Vec<Vec<String>>,
     /// The schedule, activity by activity (robot by robot, static activities first); empty
     /// without one.
     pub schedule: Vec<Activity>,
@@ -199,8 +204,8 @@ pub struct TraceRow {
 /// One activity of a schedule in `--json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Activity {
-    /// The robot's name.
-    pub robot: String,
+    /// The robot: its index in the row's `robot_names`.
+    pub robot: usize,
     /// The dataset's activity id.
     pub aid: u32,
     /// The activity's name (a cyclic `.cell` file's `stay`/`move` name; the dataset's
@@ -214,8 +219,8 @@ pub struct Activity {
     pub duration_s: Num,
     /// Static: the chosen location's `lid`.
     pub lid: Option<u32>,
-    /// Static: the chosen power mode's name.
-    pub mode: Option<String>,
+    /// Static: the chosen power mode, its index in the row's `modes[robot]`.
+    pub mode: Option<usize>,
     /// Dynamic: the chosen movement's `mid` (`null`: not performed).
     pub mid: Option<u32>,
     /// Energy from the exact functions, J.
@@ -232,14 +237,14 @@ fn activities(cell: &crate::model::cyclic::CyclicCell, r: &CyclicResult) -> Vec<
         for (i, a) in robot.statics.iter().enumerate() {
             let ch = s.statics[k][i];
             out.push(Activity {
-                robot: robot.name.clone(),
+                robot: k,
                 aid: a.id,
                 name: a.name.clone(),
                 kind: "static",
                 start_s: Num(ch.start),
                 duration_s: Num(ch.duration),
                 lid: a.locations.get(ch.location).map(|l| l.id),
-                mode: robot.modes.get(ch.mode).map(|m| m.name.clone()),
+                mode: (ch.mode < robot.modes.len()).then_some(ch.mode),
                 mid: None,
                 energy_j: Num(c.per_static[k][i]),
             });
@@ -247,7 +252,7 @@ fn activities(cell: &crate::model::cyclic::CyclicCell, r: &CyclicResult) -> Vec<
         for (i, a) in robot.dynamics.iter().enumerate() {
             let ch = s.dynamics[k][i];
             out.push(Activity {
-                robot: robot.name.clone(),
+                robot: k,
                 aid: a.id,
                 name: a.name.clone(),
                 kind: "dynamic",
@@ -307,6 +312,10 @@ fn row(data: &Dataset, k: usize, r: &CyclicResult, timings: bool) -> Row {
                 objective_j: Num(p.objective),
                 bound_j: Num(p.bound),
             })
+            .collect(),
+        robot_names: cell.robots.iter().map(|x| x.name.clone()).collect(),
+        modes: (cell.robots.iter())
+            .map(|x| x.modes.iter().map(|m| m.name.clone()).collect())
             .collect(),
         schedule: activities(cell, r),
         seconds: r.seconds,

@@ -6,8 +6,8 @@ use roxmltree::Node;
 
 use super::{BoxedDiagnostic, Res, Walker, parse_decimal};
 use crate::model::cyclic::{
-    CyclicRobot, DEGREES, DynamicActivity, EnergyFault, Location, MAX_ENERGY, Movement, PowerMode,
-    StaticActivity, energy_fault,
+    CyclicRobot, DEGREES, DynamicActivity, EnergyFault, Location, MAX_ENERGY, MAX_POWER, Movement,
+    PowerMode, StaticActivity, energy_fault,
 };
 
 impl Walker {
@@ -128,9 +128,10 @@ impl Walker {
             let power = match self.one(m, &k, "expected-input-power", false)? {
                 Some(p) => {
                     let t = self.text(p)?;
-                    Some(parse_decimal(&t, true).ok_or_else(|| {
+                    let w = parse_decimal(&t, true).ok_or_else(|| {
                         self.err(p, format!("<expected-input-power> must be a non-negative decimal number, got `{t}`"))
-                    })?)
+                    })?;
+                    Some(self.power_in_range(p, w)?)
                 }
                 None => None,
             };
@@ -253,6 +254,17 @@ impl Walker {
         ))
     }
 
+    /// `w` when at most [`MAX_POWER`]; else an error at `n`.
+    fn power_in_range(&self, n: Node, w: f64) -> Res<f64> {
+        if w > MAX_POWER {
+            return Err(self.err(
+                n,
+                format!("a power of {w:e} W, above the most cellc takes ({MAX_POWER:e} W)"),
+            ));
+        }
+        Ok(w)
+    }
+
     fn consumption(&self, n: Node, modes: &[PowerMode], power: &mut [Option<f64>]) -> Res<()> {
         let kids = self.children(n, &["consumption"], &[])?;
         let mut seen = Vec::new();
@@ -269,12 +281,13 @@ impl Walker {
             let t = c
                 .attribute("input_power")
                 .ok_or_else(|| self.err(c, "<consumption> needs the attribute `input_power`"))?;
-            power[m] = Some(parse_decimal(t.trim(), true).ok_or_else(|| {
+            let w = parse_decimal(t.trim(), true).ok_or_else(|| {
                 self.err(
                     c,
                     format!("input_power must be a non-negative decimal number, got `{t}`"),
                 )
-            })?);
+            })?;
+            power[m] = Some(self.power_in_range(c, w)?);
         }
         if seen.is_empty() {
             return Err(self.err(n, "it needs at least one <consumption>"));

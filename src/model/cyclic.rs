@@ -212,6 +212,10 @@ pub const DEGREES: std::ops::RangeInclusive<i32> = -9..=9;
 /// (`SI_RANGE`). Beyond it the MILP's coefficients leave what HiGHS solves reliably.
 pub const MAX_ENERGY: f64 = 1e12;
 
+/// The most power a location, a mode or an idle robot may draw, W: as [`MAX_ENERGY`], the
+/// largest value the ordinary cell's units accept.
+pub const MAX_POWER: f64 = 1e12;
+
 /// Why `E(d) = Σ c_k d^k` cannot be a movement's energy function on `[min, max]` (the MILP's
 /// epigraph needs it finite and convex; an energy is never negative), checked the same way by
 /// every front end.

@@ -225,8 +225,33 @@ fn horizon(cell: &CyclicCell) -> f64 {
     cell.robots.len() as f64 * c + lags
 }
 
+/// `cell` with every longest duration cut to the period: no activity outlasts its cycle, so
+/// the MILP is the same, but its bounds (and the PWL ranges) stay finite and scaled to it. A
+/// dataset's `max-duration` of 1e20 s otherwise made HiGHS end in an error.
+fn within_period(cell: &CyclicCell) -> std::borrow::Cow<'_, CyclicCell> {
+    let c = cell.cycle;
+    let long = cell.robots.iter().any(|r| {
+        r.statics.iter().any(|s| s.max > c)
+            || (r.dynamics.iter()).any(|d| d.movements.iter().any(|m| m.max > c))
+    });
+    if !long {
+        return std::borrow::Cow::Borrowed(cell);
+    }
+    let mut cut = cell.clone();
+    for r in &mut cut.robots {
+        for s in &mut r.statics {
+            s.max = s.max.min(c).max(s.min);
+        }
+        for m in r.dynamics.iter_mut().flat_map(|d| d.movements.iter_mut()) {
+            m.max = m.max.min(c).max(m.min);
+        }
+    }
+    std::borrow::Cow::Owned(cut)
+}
+
 /// Compiles `cell` with movement PWLs made as `tol` says.
 pub fn compile(cell: &CyclicCell, tol: Pwl) -> Result<CyclicCompiled, CyclicError> {
+    let cell = &*within_period(cell);
     let mut b = Builder {
         cell,
         p: Problem::new(cell.name.clone()),
