@@ -98,7 +98,7 @@ lowmem solve "$T/long.cell" --out "$T/long-out"
 lowmem solve "$T/long.xml"; lowmem solve "$T/long.xml" --json; lowmem import "$T/long.xml" -o "$T/long-imp"
 
 # A rerun into an --out directory keeps what cellc did not write; a link stays a link.
-G2=examples/two-robots.cell
+G2=$ONE
 mkdir "$T/o" && "$B" solve $G2 --out "$T/o" >/dev/null 2>&1 || bad "first --out run"
 cp $G2 "$T/o/plant.cell"; echo note >"$T/o/note.txt"; ln -s "$T/o" "$T/o-link"
 "$B" solve "$T/o/plant.cell" --out "$T/o-link" >/dev/null 2>"$T/err" || bad "rerun: $(head -c 200 "$T/err")"

@@ -524,6 +524,10 @@ fn the_command_line_and_the_file_share_their_ranges() {
     assert_ne!(long, xml);
     assert!((energy(&long) - energy(&xml)).abs() < 1e-6);
     let _ = std::fs::remove_file(&f);
+    // `check` reads a dataset as the dataset it is (it was read as a `.cell`: an error at 1:1).
+    let o = run(&["check", "tests/fixtures/datasets/order.xml"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("is valid"));
     let o = run(&["solve", "examples/two-robots.cell", "--threads", "auto"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
 }

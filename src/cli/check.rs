@@ -2,7 +2,8 @@
 //!
 //! In: paths. Out: on stdout one summary per valid cell (robots with joint counts, operations
 //! per robot, zones, precedences, the cycle bound; for a cyclic cell its robots, activities,
-//! lags and collisions); diagnostics on stderr; exit 1 if any file is invalid.
+//! lags and collisions; a dataset `.xml`, each instance as a cyclic cell); diagnostics on
+//! stderr; exit 1 if any file is invalid.
 
 use super::out;
 use super::{CliError, CmdResult};
@@ -11,7 +12,7 @@ use crate::report::summary::cell_summary;
 /// Arguments of `cellc check`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The .cell files to check.
+    /// The .cell files (or benchmark datasets, .xml) to check.
     #[arg(required = true)]
     pub files: Vec<std::path::PathBuf>,
 }
@@ -20,7 +21,8 @@ pub struct Args {
 pub fn run(args: &Args) -> CmdResult {
     let mut failed = Vec::new();
     for path in &args.files {
-        let summary = if crate::lower::is_cyclic(path) {
+        // A dataset (`.xml`) is checked as the dataset it is, not read as a `.cell`.
+        let summary = if super::import::is_dataset(path) {
             super::import::cyclic_summary(path)
         } else {
             super::load_cell(path).map(|cell| cell_summary(&cell))

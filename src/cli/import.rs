@@ -105,10 +105,11 @@ pub fn cyclic_summary(path: &Path) -> Result<String, CliError> {
                     r.dynamics.iter().map(|a| a.movements.len()).sum(),
                     "movement"
                 ),
-                r.statics
-                    .get(r.last)
-                    .and_then(|a| a.name.clone())
-                    .unwrap_or_default(),
+                // Unnamed (a dataset's activity): its id.
+                r.statics.get(r.last).map_or_else(String::new, |a| a
+                    .name
+                    .clone()
+                    .unwrap_or_else(|| format!("aid {}", a.id))),
             );
         }
     }

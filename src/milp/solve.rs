@@ -22,6 +22,10 @@ use super::{Problem, Sense, VarKind};
 /// heuristic.
 const RINS_MIN_INTEGER: usize = 200;
 
+/// The most columns and rows of a MILP whose start is completed by LPs
+/// ([`Problem::completed_start`]) after a time limit stopped it without a solution.
+const COMPLETE_AFTER_TIME_LIMIT: usize = 20_000;
+
 /// Options for one solve. The library never reads the environment: the command line builds
 /// these (see `docs/scheduling.md`).
 #[derive(Debug, Clone, PartialEq)]
@@ -524,7 +528,15 @@ impl Problem {
             };
         }
         if !status.has_solution() {
-            if let SolveStatus::StoppedNoSolution(Limit::Interrupt | Limit::Time) = status {
+            // Its two LPs take seconds on the largest MILPs: past a time limit, only on
+            // small ones (an interrupt asks for whatever there is).
+            let small = self.columns.len() + self.rows.len() <= COMPLETE_AFTER_TIME_LIMIT;
+            let complete = match status {
+                SolveStatus::StoppedNoSolution(Limit::Interrupt) => true,
+                SolveStatus::StoppedNoSolution(Limit::Time) => small,
+                _ => false,
+            };
+            if complete {
                 return Ok(self
                     .completed_start(start, status)
                     .unwrap_or_else(|| fail(status)));
