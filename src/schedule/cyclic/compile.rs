@@ -1,6 +1,7 @@
 //! A [`CyclicCell`] → its MILP (equations C1–C9 of `docs/scheduling.md`, "Cyclic cells").
 
 use crate::milp::{ColId, Expr, Origin, Problem, VarKind};
+use crate::model::MAX_CYCLE;
 use crate::model::PwlTolerance;
 use crate::model::cyclic::{ActRef, CyclicCell, ModeRef};
 use crate::schedule::pwl;
@@ -225,25 +226,28 @@ fn horizon(cell: &CyclicCell) -> f64 {
     cell.robots.len() as f64 * c + lags
 }
 
-/// `cell` with every longest duration cut to the period: no activity outlasts its cycle, so
-/// the MILP is the same, but its bounds (and the PWL ranges) stay finite and scaled to it. A
-/// dataset's `max-duration` of 1e20 s otherwise made HiGHS end in an error.
+/// `cell` with every longest duration beyond [`MAX_CYCLE`] cut to the period: no activity
+/// outlasts its cycle, so the schedules are the same, but the MILP's bounds (and the PWL
+/// ranges) stay finite. A dataset's `max-duration` of 1e20 s otherwise made HiGHS end in an
+/// error. Shorter ones are kept as written: the PWL of `--segments N` spreads its segments
+/// over the range as written, as the published tool's does.
 fn within_period(cell: &CyclicCell) -> std::borrow::Cow<'_, CyclicCell> {
     let c = cell.cycle;
     let long = cell.robots.iter().any(|r| {
-        r.statics.iter().any(|s| s.max > c)
-            || (r.dynamics.iter()).any(|d| d.movements.iter().any(|m| m.max > c))
+        r.statics.iter().any(|s| s.max > MAX_CYCLE)
+            || (r.dynamics.iter()).any(|d| d.movements.iter().any(|m| m.max > MAX_CYCLE))
     });
     if !long {
         return std::borrow::Cow::Borrowed(cell);
     }
     let mut cut = cell.clone();
     for r in &mut cut.robots {
-        for s in &mut r.statics {
-            s.max = s.max.min(c).max(s.min);
+        for s in r.statics.iter_mut().filter(|s| s.max > MAX_CYCLE) {
+            s.max = c.max(s.min);
         }
-        for m in r.dynamics.iter_mut().flat_map(|d| d.movements.iter_mut()) {
-            m.max = m.max.min(c).max(m.min);
+        let movements = r.dynamics.iter_mut().flat_map(|d| d.movements.iter_mut());
+        for m in movements.filter(|m| m.max > MAX_CYCLE) {
+            m.max = c.max(m.min);
         }
     }
     std::borrow::Cow::Owned(cut)
