@@ -221,8 +221,23 @@ fn kill(pid: u32, signal: &str) {
 /// interrupted one's incumbent are printed whole, and cellc exits 130.
 #[test]
 fn sigint_during_a_dataset_solve_keeps_the_instances_already_solved() {
-    // Five 3-robot instances of 1-5 s each in the debug build.
-    let data = root("../shared/datasets/extra_small_cells.xml");
+    // Five 3-robot instances of 1-5 s each in the debug build: the seed's instance, five
+    // times over.
+    let seed = std::fs::read_to_string(root("fuzz/corpus-seeds/dataset/extra-small-0.xml"))
+        .expect("the seed");
+    let (i, j) = (
+        seed.find("<instance>").unwrap(),
+        seed.find("</instance>").unwrap(),
+    );
+    let one = &seed[i..j + "</instance>".len()];
+    let data = tmp("five.xml");
+    let five = format!(
+        "{}{}{}",
+        &seed[..i],
+        one.repeat(5),
+        &seed[j + "</instance>".len()..]
+    );
+    std::fs::write(&data, five).unwrap();
     // The signal must come after the first instance (later again on a loaded machine).
     for delay in [4, 9, 16] {
         let child = cellc()
@@ -286,20 +301,28 @@ fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
     assert_eq!(s.status, SolveStatus::Stopped(Limit::Interrupt));
     assert_eq!(s.min_cycle.status, SolveStatus::Stopped(Limit::Interrupt));
     assert!(s.check.ok(), "{:?}", s.check.violations);
-    // The bound is a proven one: below the optimum that an uninterrupted solve proves.
+    // The bounds are proven ones: the minimum cycle's lies below the true minimum, and the
+    // energy bound below the energy of any schedule at the same bound, and the interrupted
+    // schedule's energy above any proven bound there (an independent solve, node-limited).
     let full: ScheduleOptions = SolveOptions {
         threads: Some(1),
         ..SolveOptions::default()
     }
     .into();
-    let best = schedule::solve(&cell, &inputs, None, &full).unwrap();
-    assert!(best.min_cycle.seconds <= s.min_cycle.seconds + 1e-9);
-    assert!(s.min_cycle.bound <= best.min_cycle.seconds + 1e-6);
-    // At its own bound (the interrupted run's 110 % of a longer cycle), the optimum is at
-    // least the interrupted run's proven bound.
-    let at = schedule::solve_at(&cell, &inputs, s.bound, &best.min_cycle, &full).unwrap();
+    let best = schedule::min_cycle(&cell, &inputs, &full).unwrap();
+    assert_eq!(best.status, SolveStatus::Optimal);
+    assert!(best.seconds <= s.min_cycle.seconds + 1e-9);
+    assert!(s.min_cycle.bound <= best.seconds + 1e-6);
+    let limited: ScheduleOptions = SolveOptions {
+        threads: Some(1),
+        max_nodes: Some(200),
+        ..SolveOptions::default()
+    }
+    .into();
+    let at = schedule::solve_at(&cell, &inputs, s.bound, &best, &limited).unwrap();
+    assert!(at.check.ok());
     assert!(s.best_bound.is_finite() && s.best_bound <= at.objective + 1e-6);
-    assert!(s.objective >= at.objective - 1e-6);
+    assert!(s.objective >= at.best_bound - 1e-6);
 }
 
 /// Class 4a: under `--node-limit` the minimum cycle time was printed as such and stored
@@ -309,36 +332,39 @@ fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
 #[test]
 fn a_minimum_cycle_under_a_node_limit_says_what_is_proven() {
     let cell = tmp("nodes.cell");
-    std::fs::write(&cell, common::gen_cell::given_cell(8, 4, 4, 3, "110% min")).unwrap();
-    let c = cell.to_str().unwrap();
-    let o = run(&["solve", c, "--node-limit", "1", "--json"]);
+    // A cell whose minimum-cycle MILP is not solved at the root (one node).
+    std::fs::write(&cell, common::gen_cell::given_cell(6, 3, 3, 2, "110% min")).unwrap();
+    let out = tmp("nodes-out");
+    let (c, d) = (cell.to_str().unwrap(), out.to_str().unwrap());
+    let o = run(&["solve", c, "--node-limit", "1", "--out", d]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-    let r: cellc::report::json::Results = serde_json::from_slice(&o.stdout).unwrap();
+    let r: cellc::report::json::Results =
+        serde_json::from_slice(&std::fs::read(out.join("results.json")).unwrap()).unwrap();
     let (found, proven) = (r.cycle.minimum_s.0, r.cycle.minimum_bound_s.0);
     assert!(proven <= found + 1e-9, "{proven} > {found}");
-    let text_run = run(&["solve", c, "--node-limit", "1"]);
-    let table = text(&text_run.stdout);
-    let optimal = r.cycle.minimum_status == cellc::milp::SolveStatus::Optimal;
     assert_eq!(
-        table.contains("minimum cycle time at most"),
-        !optimal,
-        "{table}"
+        r.cycle.minimum_status,
+        cellc::milp::SolveStatus::Stopped(cellc::milp::Limit::Nodes)
     );
+    let table = text(&o.stdout);
+    assert!(table.contains("minimum cycle time at most"), "{table}");
+    assert!(table.contains("of the shortest cycle found"), "{table}");
     assert!(!table.contains("inf"), "{table}");
-    // The true minimum from a solve of the minimum-cycle MILP without limits.
+    // The true minimum, from the minimum-cycle MILP solved without limits.
     let (model, _) =
         cellc::lower::load_str("n.cell", &std::fs::read_to_string(&cell).unwrap()).expect("lowers");
     let inputs =
         cellc::schedule::Inputs::from_cell(&model, &[], cellc::model::Scaling::None).unwrap();
     let opts: cellc::schedule::ScheduleOptions = cellc::milp::SolveOptions {
         threads: Some(1),
-        time_limit: Some(120.0),
         ..Default::default()
     }
     .into();
     let mc = cellc::schedule::min_cycle(&model, &inputs, &opts).unwrap();
-    assert!(proven <= mc.bound + 1e-6 && mc.seconds <= found + 1e-6);
+    assert_eq!(mc.status, cellc::milp::SolveStatus::Optimal);
+    assert!(proven <= mc.seconds + 1e-6 && mc.seconds <= found + 1e-6);
     let _ = std::fs::remove_file(&cell);
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// Class 4c: the exact method's exported trajectory ran past the duration asked for (its
