@@ -79,7 +79,8 @@ impl Drop for Solving {
 
 /// While alive, a signal waits instead of ending the process at once (outside a solve: inside
 /// one, [`Solving`] holds it already): held while a document is written to stdout, so that it
-/// is written whole; [`super::main`] then exits with the signal's code.
+/// is written whole. Outside a solve, the process then ends with the signal's code as the
+/// guard drops; inside one, the command ends as [`Solving`] says.
 pub struct Writing(bool);
 
 impl Writing {
@@ -93,6 +94,11 @@ impl Drop for Writing {
     fn drop(&mut self) {
         if self.0 {
             state().idle.store(true, Ordering::SeqCst);
+            // Outside a solve a signal ends cellc at once: now that the document is whole.
+            if let Some(sig) = received() {
+                super::out::eprint(&super::CliError::Interrupted(sig, true).to_string());
+                std::process::exit(i32::from(super::exit::interrupted(sig)));
+            }
         }
     }
 }
