@@ -3,6 +3,7 @@
 //! binary where the environment (pipes, disks, signals) is the point, in process otherwise.
 
 mod common {
+    pub mod cli;
     pub mod gen_cell;
     pub mod replay;
 }
@@ -13,33 +14,7 @@ use std::time::Duration;
 
 use cellc::milp::SolveStatus;
 use cellc::report::json::Results;
-
-fn cellc() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_cellc"));
-    c.env("NO_COLOR", "1")
-        .env_remove("CLICOLOR_FORCE")
-        .current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cellc-rel-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let _ = std::fs::remove_file(&d);
-    d
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn no_panic(o: &Output) {
-    let e = stderr(o);
-    assert!(
-        !e.contains("panicked") && o.status.code() != Some(101),
-        "panic: {e}"
-    );
-}
+use common::cli::{cellc, kill, no_panic, root, stderr, tmp};
 
 /// Runs `args` with stdout a pipe whose reader is closed before cellc writes.
 fn closed_stdout(args: &[&str]) -> Output {
@@ -246,15 +221,6 @@ fn slow_cell(name: &str) -> PathBuf {
     p
 }
 
-fn kill(pid: u32, signal: &str) {
-    let ok = Command::new("kill")
-        .args([signal, &pid.to_string()])
-        .status()
-        .expect("run kill")
-        .success();
-    assert!(ok, "kill {signal} {pid}");
-}
-
 #[test]
 fn sigint_and_sigterm_during_a_solve_keep_the_incumbent_with_its_gap() {
     let cell = slow_cell("signal");
@@ -354,10 +320,6 @@ fn press_with(from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(root("tests/cells/press-given.cell")).unwrap();
     assert!(text.contains(from), "{from}");
     text.replacen(from, to, 1)
-}
-
-fn root(rel: &str) -> PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
 }
 
 #[test]

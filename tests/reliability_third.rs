@@ -6,32 +6,16 @@
 //! fuzz targets (cyclic cells and datasets) over mutants of their seeds.
 
 mod common {
+    pub mod cli;
     pub mod gen_cell;
     pub mod replay;
 }
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 use std::time::Duration;
 
-fn cellc() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_cellc"));
-    c.env("NO_COLOR", "1")
-        .env_remove("CLICOLOR_FORCE")
-        .current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cellc-rel3-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let _ = std::fs::remove_file(&d);
-    d
-}
-
-fn root(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
+use common::cli::{cellc, kill, no_panic, root, tmp};
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
@@ -41,15 +25,6 @@ fn run(args: &[&str]) -> Output {
     let o = cellc().args(args).output().expect("run cellc");
     no_panic(&o);
     o
-}
-
-fn no_panic(o: &Output) {
-    let e = text(&o.stderr);
-    assert!(
-        !e.contains("panicked") && o.status.code() != Some(101),
-        "panic: {}",
-        e.chars().take(2000).collect::<String>()
-    );
 }
 
 /// `examples/one-robot.cell` with its robot renamed to `name`.
@@ -205,15 +180,6 @@ fn a_rerun_into_an_out_directory_keeps_the_users_files_and_its_link() {
     assert!(names.contains(&"plant.cell".to_string()), "{names:?}");
     let _ = std::fs::remove_file(&link);
     let _ = std::fs::remove_dir_all(&real);
-}
-
-fn kill(pid: u32, signal: &str) {
-    let ok = Command::new("kill")
-        .args([signal, &pid.to_string()])
-        .status()
-        .expect("run kill")
-        .success();
-    assert!(ok, "kill {signal} {pid}");
 }
 
 /// Class 3b: SIGINT during a dataset solve with `--all` lost every instance, those already

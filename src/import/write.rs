@@ -47,9 +47,9 @@ pub struct Origin {
     pub operations: Vec<Operation>,
 }
 
-/// An identifier for `name`: letters, digits and `_`, starting with a letter or `_`, not in
-/// `taken` (a suffix `_2`, `_3`, … makes it unique).
-pub fn identifier(name: &str, taken: &HashSet<String>) -> String {
+/// `name` as a word of the language: letters, digits and `_`, starting with a letter or `_`
+/// (every other character becomes `_`).
+fn word(name: &str) -> String {
     let mut id: String = name
         .chars()
         .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
@@ -57,6 +57,13 @@ pub fn identifier(name: &str, taken: &HashSet<String>) -> String {
     if id.is_empty() || id.starts_with(|c: char| c.is_ascii_digit()) {
         id.insert(0, '_');
     }
+    id
+}
+
+/// An identifier for `name`: its [`word`], not in `taken` (a suffix `_2`, `_3`, … makes it
+/// unique).
+pub fn identifier(name: &str, taken: &HashSet<String>) -> String {
+    let id = word(name);
     if !taken.contains(&id) {
         return id;
     }
@@ -66,28 +73,18 @@ pub fn identifier(name: &str, taken: &HashSet<String>) -> String {
         .unwrap_or(id)
 }
 
-/// Whether `name` is an identifier already (letters, digits and `_`, not starting with a
-/// digit).
-fn is_identifier(name: &str) -> bool {
-    !name.is_empty()
-        && !name.starts_with(|c: char| c.is_ascii_digit())
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-}
-
-/// Identifiers for `names`, in order: a name that is an identifier keeps it (its first
-/// occurrence), so that it means the same thing in the dataset and in the cell; the others
-/// are made into identifiers that none of those take.
-pub fn identifiers<'a>(names: impl IntoIterator<Item = &'a str> + Clone) -> Vec<String> {
+/// Identifiers for `names`, in order: a name that is an identifier already keeps it (its
+/// first occurrence), so that it means the same thing in the dataset and in the cell; the
+/// others are made into identifiers that none of those take.
+pub fn identifiers<'a>(names: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let names: Vec<&str> = names.into_iter().collect();
     let mut taken: HashSet<String> = HashSet::new();
-    let mut kept = vec![false; names.clone().into_iter().count()];
-    for (i, n) in names.clone().into_iter().enumerate() {
-        if is_identifier(n) && taken.insert(n.to_string()) {
-            kept[i] = true;
-        }
-    }
-    let mut out = Vec::with_capacity(kept.len());
-    for (i, n) in names.into_iter().enumerate() {
-        if kept[i] {
+    let kept: Vec<bool> = (names.iter())
+        .map(|&n| word(n) == n && taken.insert(n.to_string()))
+        .collect();
+    let mut out = Vec::with_capacity(names.len());
+    for (&n, keep) in names.iter().zip(kept) {
+        if keep {
             out.push(n.to_string());
         } else {
             let id = identifier(n, &taken);
