@@ -17,12 +17,18 @@
 //! 2. *Elastic rows.* Every time lag and compatibility row between robots gets a priced slack,
 //!    so that no construction stage can fail on them; a solution whose slacks are 0 is a
 //!    schedule.
-//! 3. *Construction.* Robot by robot in file order: the robots placed so far keep their choices
+//! 3. *Planned construction.* Every robot's order and locations searched, apart from the MILP,
+//!    until every time lag can be met ([`super::tours`]: difference constraints, collisions left
+//!    out); that plan's choices completed to a first schedule, then the MILP with the orders
+//!    fixed solved from it. On small cells (fewer than [`AnytimeLimits::greedy_max_integer`]
+//!    free integer columns) the robot-by-robot construction follows too.
+//! 4. *Robot-by-robot construction* (without a planned schedule, or on small cells). In file
+//!    order: the robots placed so far keep their choices
 //!    (locations, power modes, movements: their selectors fixed, their timing free), the robot
 //!    being placed is free, those not yet placed are left out with every row they read. Each
 //!    stage minimises the slacks (the energies left out: they cost most of the rows), started
 //!    from the new robot's own optimum.
-//! 4. *Repair.* Large-neighbourhood search on the slacks — each robot alone, then each two
+//! 5. *Repair.* Large-neighbourhood search on the slacks — each robot alone, then each two
 //!    robots that share a row: every other robot's choices fixed, that sub-MILP solved from the
 //!    current solution to a node limit. Neighbourhoods are taken in batches of
 //!    [`AnytimeLimits::batch`], all from the same solution and side by side on the worker
@@ -31,7 +37,7 @@
 //!    schedule. The same search on the energy (slacks held at 0) follows when
 //!    [`AnytimeLimits::search_share`] gives it time (by default it does not: on the 5-robot
 //!    class the final solve below did better in the same time).
-//! 5. *Final solve.* The whole MILP (slacks at 0, with the robot-bound rows) from the first
+//! 6. *Final solve.* The whole MILP (slacks at 0, with the robot-bound rows) from the first
 //!    schedule, for the rest of the time: it improves the schedule, and its bound the cell's.
 //!
 //! Every sub-MILP stops at a node limit or a gap, not a time limit, so the result does not
@@ -50,6 +56,7 @@ use crate::model::cyclic::CyclicCell;
 use crate::span::Span;
 
 use super::compile::CyclicCompiled;
+use super::tours;
 
 /// Work limits of the anytime solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,6 +82,14 @@ pub struct AnytimeLimits {
     /// Share of the time left after the construction that the search may use before the final
     /// solve.
     pub search_share: f64,
+    /// Checks of the search for robot orders ([`super::tours`]; 0: construct robot by robot
+    /// instead).
+    pub tour_checks: usize,
+    /// Branch-and-bound nodes of the MILP with every robot's order fixed.
+    pub plan_nodes: u64,
+    /// After a planned schedule, also construct robot by robot when the MILP has fewer free
+    /// integer columns than this (on the 5-robot class that start ended better).
+    pub greedy_max_integer: usize,
 }
 
 impl Default for AnytimeLimits {
@@ -89,6 +104,9 @@ impl Default for AnytimeLimits {
             batch: 4,
             final_nodes: 100_000,
             search_share: 0.0,
+            tour_checks: 200_000,
+            plan_nodes: 1_000,
+            greedy_max_integer: 2_000,
         }
     }
 }
@@ -133,6 +151,7 @@ pub type Progress<'a> = &'a (dyn Fn(&TracePoint) + Sync);
 
 /// The solver's state: the problem, who owns which column, limits, the clock.
 struct Search<'a> {
+    cell: &'a CyclicCell,
     c: &'a CyclicCompiled,
     /// The MILP with the robot-bound rows.
     problem: Problem,
@@ -174,6 +193,7 @@ pub fn solve(
     let owner = c.owners();
     let robots = cell.robots.len();
     let mut s = Search {
+        cell,
         c,
         problem: c.problem.clone(),
         neighbours: neighbours(&c.problem, &owner, robots),
@@ -307,7 +327,11 @@ impl Search<'_> {
         };
         self.add_bound_rows(&bounds);
         self.make_elastic(&bounds);
-        if let Some(x) = self.construct(&bounds) {
+        let planned = self.planned(&bounds);
+        let greedy = !planned || self.free_integer() < self.limits.greedy_max_integer;
+        if planned && !greedy {
+            self.search(true);
+        } else if let Some(x) = self.unplanned(&bounds) {
             self.cur = x;
             if !self.offer_current() {
                 self.cur_obj = self.violation(&self.cur);
@@ -325,6 +349,105 @@ impl Search<'_> {
         self.strict = true;
         let last = (self.limits.final_nodes > 0).then(|| self.final_solve());
         self.finish(last.flatten());
+    }
+
+    /// Step 3 (robot by robot), with the slacks free again.
+    fn unplanned(&mut self, bounds: &[(f64, Vec<f64>)]) -> Option<Vec<f64>> {
+        self.strict = false;
+        self.construct(bounds)
+    }
+
+    /// The MILP's free integer columns.
+    fn free_integer(&self) -> usize {
+        (self.c.problem.columns.iter())
+            .filter(|x| x.kind != VarKind::Continuous && x.lower < x.upper)
+            .count()
+    }
+
+    /// The robots' own optima, every robot's columns from its own bound's MILP (slacks at 0).
+    fn own_optima(&self, bounds: &[(f64, Vec<f64>)]) -> Vec<f64> {
+        let mut x = vec![0.0; self.problem.columns.len()];
+        for (j, o) in self.owner.iter().enumerate() {
+            if let Some(r) = *o {
+                x[j] = bounds[r].1.get(j).copied().unwrap_or(0.0);
+            }
+        }
+        x
+    }
+
+    /// Step 3 (planned): the robots' orders and locations searched from their own optima until
+    /// every time lag can be met ([`super::tours`]); the choices of that plan completed to a
+    /// schedule (every selector fixed, the collisions' period shifts and the timing free), then
+    /// the MILP with the orders fixed solved from it. True if a schedule came of it.
+    fn planned(&mut self, bounds: &[(f64, Vec<f64>)]) -> bool {
+        if self.limits.tour_checks == 0 || self.stopped() {
+            return false;
+        }
+        let own = self.own_optima(bounds);
+        let Some(plan) = tours::plan_of(self.cell, self.c, &own) else {
+            return false;
+        };
+        let mut search = tours::TourSearch::new(self.cell);
+        let deadline = self.deadline.map(|d| d - RESERVE);
+        let stop = || {
+            self.interrupted()
+                || deadline.is_some_and(|d| self.started.elapsed().as_secs_f64() >= d)
+        };
+        let half = self.limits.tour_checks / 2;
+        let mut found = search.search(plan.clone(), half, false, &stop);
+        if found.faults > 0 || found.lambda > 0.0 {
+            let other = search.search(plan, half, true, &stop);
+            if (other.faults, other.lambda) < (found.faults, found.lambda) {
+                found = other;
+            }
+        }
+        self.strict = true;
+        let mut keep = self.base_keep();
+        search.fix(self.c, &found.plan, &mut keep);
+        let mut x = own;
+        if let Some(start) = search.solution(self.c, &found.plan) {
+            x[..start.len()].copy_from_slice(&start);
+            let mut fixed = keep.clone();
+            for (j, col) in self.c.problem.columns.iter().enumerate() {
+                let free_k = self.owner[j].is_none();
+                if col.kind != VarKind::Continuous && !free_k && fixed[j] == Keep::Free {
+                    fixed[j] = Keep::Fixed(start[j]);
+                }
+            }
+            let work = (self.limits.stage_nodes, self.opts.gap);
+            let (sol, y) = self.solve_sub(false, &fixed, &[], &x, work);
+            self.count(&sol);
+            if !y.is_empty() {
+                x = y;
+                self.take(&x);
+            }
+        }
+        if self.free_integer() < self.limits.greedy_max_integer {
+            // A small cell: the robot-by-robot construction and the final solve follow.
+            return !self.out.values.is_empty();
+        }
+        let start: Vec<(ColId, f64)> = (0..self.c.problem.columns.len())
+            .filter(|&j| self.c.problem.columns[j].kind != VarKind::Continuous)
+            .map(|j| (ColId(j), x[j]))
+            .collect();
+        let work = (self.limits.plan_nodes, self.opts.gap);
+        let (sol, y) = self.solve_sub(false, &keep, &start, &x, work);
+        self.count(&sol);
+        if !y.is_empty() {
+            self.take(&y);
+        }
+        !self.out.values.is_empty()
+    }
+
+    /// Offers `x` (every column of `problem`) as a schedule and makes it the current solution
+    /// when it is the best.
+    fn take(&mut self, x: &[f64]) {
+        let mut y = x.to_vec();
+        y.truncate(self.c.problem.columns.len());
+        if self.offer(y) {
+            self.cur = x.to_vec();
+            self.cur_obj = self.problem.objective_at(x);
+        }
     }
 
     /// True when the run must stop: interrupted, out of time, or within the gap.

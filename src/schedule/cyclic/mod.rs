@@ -22,6 +22,7 @@ use crate::span::Span;
 pub mod anytime;
 pub mod check;
 pub mod compile;
+pub mod tours;
 
 pub use anytime::{AnytimeLimits, TracePoint};
 pub use check::{CyclicCheck, check};
