@@ -52,9 +52,10 @@ fn forward<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     g.sample_size(10);
     for (name, grid) in grids(0) {
         let s = scaling(grid);
-        let mut data = DpData::new(&s.dp);
+        let whole = &s.dp().expect("dp").whole;
+        let mut data = DpData::new(whole);
         g.bench_function(name, |b| {
-            b.iter(|| black_box(dp::forward(&s.dp, &mut data, false)))
+            b.iter(|| black_box(dp::forward(whole, &mut data, false)))
         });
     }
     g.finish();
@@ -65,10 +66,11 @@ fn all_runs<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     g.sample_size(10);
     for (name, grid) in grids(DpGrid::default().refine) {
         let s = scaling(grid);
-        let mut data: Vec<DpData> = s.models().map(DpData::new).collect();
+        let runs = s.dp().expect("dp");
+        let mut data: Vec<DpData> = runs.models().map(DpData::new).collect();
         g.bench_function(name, |b| {
             b.iter(|| {
-                for (m, d) in s.models().zip(data.iter_mut()) {
+                for (m, d) in runs.models().zip(data.iter_mut()) {
                     black_box(dp::forward(m, d, false));
                 }
             })

@@ -16,7 +16,7 @@ mod common;
 use std::hint::black_box;
 
 use cellc::model::{EnergyMethod, Regeneration};
-use cellc::scaling::exact::{ExactModel, ExactOptions};
+use cellc::scaling::exact::ExactOptions;
 use cellc::scaling::{self, OperationScaling};
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -63,16 +63,16 @@ fn exact(c: &mut Criterion<common::CpuTime>) {
     for regen in [Regeneration::Full, Regeneration::Bus, Regeneration::None] {
         cell.settings.regeneration = regen;
         let s = OperationScaling::new(&cell, op, cell.settings.dp).expect("op");
-        let m = ExactModel::new(&s, &opts).expect("model");
+        let m = s.exact_model(&opts).expect("model");
         for f in [1.1, 2.0] {
             let name = format!("{regen:?}_{f}T0").to_lowercase();
             g.bench_function(name, |b| {
-                b.iter(|| black_box(m.solve(f * s.dp.t0, &opts).expect("solve")))
+                b.iter(|| black_box(m.solve(f * s.t0(), &opts).expect("solve")))
             });
         }
         if regen == Regeneration::Bus {
             g.bench_function("model", |b| {
-                b.iter(|| black_box(ExactModel::new(&s, &opts).expect("model")))
+                b.iter(|| black_box(s.exact_model(&opts).expect("model")))
             });
         }
     }

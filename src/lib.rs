@@ -9,7 +9,9 @@
 //!    inverse dynamics;
 //!    [`energy`] holds the motor power model;
 //! 4. [`trajectory`] computes each operation's time-optimal reference q0(tau);
-//! 5. [`scaling`] runs the dynamic time-scaling DP: energy functions E*(t_f) and trajectories;
+//! 5. [`scaling`] computes energy functions E*(t_f) and energy-optimal trajectories: by default
+//!    exact points of the convex formulation (a banded barrier method, `scaling::exact`), or
+//!    the paper's dynamic programme (`energy_method dp`);
 //! 6. [`milp`] is our MILP IR and LP writer; [`schedule`] compiles a cell into it, solves it
 //!    with HiGHS and checks the result;
 //! 7. [`report`] renders tables, JSON and SVG plots; `cli` is the command line.

@@ -83,9 +83,10 @@ pub struct Settings {
     pub scaling: Scaling,
     /// How regenerated (negative) motor power is counted.
     pub regeneration: Regeneration,
-    /// Grid of the dynamic-time-scaling DP.
+    /// Grid of the dynamic-time-scaling DP (`energy_method dp`); its N_τ steps and stretch
+    /// also set the exact method's grid and range.
     pub dp: DpGrid,
-    /// How the dynamic energy functions are computed.
+    /// How the dynamic energy functions are computed (default: the exact method).
     pub energy_method: EnergyMethod,
     /// Grid points of the time-optimal parametrization (TOPP-RA).
     pub topp_points: usize,
@@ -151,7 +152,8 @@ pub enum CycleBound {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Scaling {
-    /// Energy-optimal dynamic time scaling by DP.
+    /// Energy-optimal dynamic time scaling: the energy function of [`Settings::energy_method`]
+    /// (by default the exact method's, `scaling::exact::barrier`; the paper's DP with `dp`).
     Dynamic,
     /// Uniform stretching of the time-optimal trajectory.
     Linear,
@@ -181,18 +183,23 @@ pub enum Regeneration {
     None,
 }
 
-/// How the dynamic energy functions E*(t_f) are computed (`docs/scaling.md`).
+/// How the dynamic energy functions E*(t_f) are computed (`docs/scaling.md`). The default is
+/// [`Exact`](EnergyMethod::Exact): within 0.07 % of the discretised optimum where the duration
+/// binds, against up to 1.5 % for the DP under `bus` and `none`. The DP is the paper's method:
+/// the choice to reproduce the paper, to study its grid (`cellc study`), or to compare with it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum EnergyMethod {
-    /// The paper's dynamic programme over time scalings (`scaling::dp`).
+    /// The paper's dynamic programme over time scalings (`scaling::dp`), one run for the whole
+    /// curve on the grid of [`Settings::dp`].
     Dp,
     /// Exact points of the convex formulation by the banded barrier method
-    /// (`scaling::exact::barrier`).
+    /// (`scaling::exact::barrier`): the default.
     Exact,
 }
 
-/// Grid sizes of the dynamic-time-scaling DP (paper: N_tau, N_nu, N_t).
+/// Grid sizes of the dynamic-time-scaling DP (paper: N_tau, N_nu, N_t), and the range
+/// (`stretch`) of every energy function, whichever method computes it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DpGrid {
     /// Steps along tau.

@@ -252,13 +252,13 @@ fn linear_error(
         .iter()
         .map(|&n| scaling(file, op, topp, regen, single_run(n)))
         .collect();
-    let t0 = models[0].dp.t0;
+    let t0 = models[0].t0();
     let mut worst = (0.0f64, String::new());
     for &f in factors {
         let tf = f * t0;
         let rec = trace::trace(&models[0], tf, Strategy::Linear, period).expect("trace");
         for (s, &n) in models.iter().zip(n_taus) {
-            let e = s.dp.constant_nu_energy(t0 / tf);
+            let e = s.linear().energy(t0 / tf);
             let rel = e / rec.energy - 1.0;
             if rel.abs() >= worst.0.abs() {
                 worst = (rel, format!("{op} topp {topp} N_tau {n} at {f} T0"));
@@ -353,10 +353,10 @@ fn dynamic_error_in(
     factors: &[f64],
 ) -> ((f64, f64), usize) {
     let s = scaling(file, op, 200, regen, grid);
-    let c = s.curves();
+    let c = s.curves().expect("curves");
     let (mut worst, mut knots) = ((0.0f64, 0.0), 0);
     for &f in factors {
-        let tf = f * s.dp.t0;
+        let tf = f * s.t0();
         let e = interp_at(&c.durations, &c.dynamic, tf);
         let tr = trace::trace(&s, tf, Strategy::Dynamic, 2.5e-4).expect("trace");
         assert!(
@@ -439,7 +439,7 @@ fn traced_trajectories_keep_every_limit_inside_their_steps() {
     for op in ["ur.swing", "strong.heave"] {
         let s = scaling(file, op, 200, Regeneration::Bus, DpGrid::default());
         for f in [1.02, 1.1, 1.3] {
-            let tr = trace::trace(&s, f * s.dp.t0, Strategy::Dynamic, 2.5e-4).expect("trace");
+            let tr = trace::trace(&s, f * s.t0(), Strategy::Dynamic, 2.5e-4).expect("trace");
             let peaks = cellc::trajectory::export::peaks(&tr.table);
             for (joint, p) in s.robot.joints.iter().zip(&peaks) {
                 let l = &joint.limits;

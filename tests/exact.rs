@@ -8,7 +8,7 @@
 
 use cellc::model::{OpId, Regeneration};
 use cellc::scaling::OperationScaling;
-use cellc::scaling::exact::{self, ExactModel, ExactOptions, ExactPath};
+use cellc::scaling::exact::{ExactModel, ExactOptions, ExactPath};
 use cellc::scaling::projected::{JointBounds, JointDrive, JointRow};
 
 const J: f64 = 0.5;
@@ -160,10 +160,10 @@ fn sweeps_converge_on_the_test_paths() {
             let mut cell = load("tests/cells/exact-paths.cell");
             cell.settings.regeneration = regen;
             let s = OperationScaling::new(&cell, op(&cell, name), cell.settings.dp).expect("op");
-            let m = ExactModel::new(&s, &ExactOptions::default()).expect("model");
+            let m = s.exact_model(&ExactOptions::default()).expect("model");
             let mut b = Barrier::new(&m);
             let opts = CurveOptions {
-                stretch: s.dp.grid.stretch,
+                stretch: s.grid().stretch,
                 ..CurveOptions::default()
             };
             let pts = b.curve(&opts).expect("curve");
@@ -239,10 +239,10 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
     let cell = load("examples/one-robot.cell");
     let s = OperationScaling::new(&cell, op(&cell, "puma.carry"), cell.settings.dp).expect("op");
     let opts = ExactOptions::default();
-    let m = ExactModel::new(&s, &opts).expect("model");
+    let m = s.exact_model(&opts).expect("model");
     for f in [1.05, 1.5, 2.5] {
-        let sol = m.solve(f * s.dp.t0, &opts).expect("solve");
-        let tr = exact::trace(&s, &sol, 0.25e-3);
+        let sol = m.solve(f * s.t0(), &opts).expect("solve");
+        let tr = cellc::scaling::trace::solution(&s, &sol, 0.25e-3);
         assert!(
             tr.rel_diff.abs() < 1e-3,
             "t_f = {f} T0: exact {} J, recomputed {} J",
@@ -279,15 +279,15 @@ fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
     let dp = cellc::model::EnergyMethod::Dp;
     let mut s =
         OperationScaling::with_method(cell, op(cell, name), cell.settings.dp, dp).expect("op");
-    let c = s.curves();
-    s.use_exact();
-    let e = s.try_curves().expect("exact method");
+    let c = s.curves().expect("curves");
+    s.use_exact().expect("exact model");
+    let e = s.curves().expect("exact method");
     let opts = ExactOptions::default();
-    let m = ExactModel::new(&s, &opts).expect("model");
+    let m = s.exact_model(&opts).expect("model");
     [1.02, 1.1, 1.3, 1.6, 2.2, 3.5]
         .iter()
         .map(|&f| {
-            let tf = f * s.dp.t0;
+            let tf = f * s.t0();
             let dp = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
             let ex = cellc::scaling::interp_at(&e.durations, &e.dynamic, tf);
             let x = m.solve(tf, &opts).expect("exact");
@@ -379,22 +379,22 @@ fn exact_method_trajectories_recompute_to_their_energy() {
         cell.settings.regeneration = regen;
         cell.settings.energy_method = cellc::model::EnergyMethod::Exact;
         let s = OperationScaling::new(&cell, op(&cell, name), cell.settings.dp).expect("op");
-        let c = s.try_curves().expect("curves");
+        let c = s.curves().expect("curves");
         for f in [1.05, 1.3, 2.5] {
-            let tf = f * s.dp.t0;
+            let tf = f * s.t0();
             let tr = trace(&s, tf, Strategy::Dynamic, 0.25e-3).expect("trace");
             let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
             assert!(
                 tr.rel_diff.abs() < 2e-3,
                 "{regen:?} {name} at {f} T0: predicted {} J, recomputed {} J",
-                tr.dp_energy,
+                tr.predicted,
                 tr.energy
             );
             // The function's value is its points' chord: at or above the trajectory's optimum.
             assert!(
-                tr.dp_energy <= e * (1.0 + 1e-6) && tr.dp_energy >= e * (1.0 - 1e-3),
+                tr.predicted <= e * (1.0 + 1e-6) && tr.predicted >= e * (1.0 - 1e-3),
                 "{regen:?} {name} at {f} T0: trajectory {} J, energy function {e} J",
-                tr.dp_energy
+                tr.predicted
             );
             assert!((tr.duration - tf).abs() < 1e-9 * tf);
         }
@@ -437,7 +437,7 @@ fn the_test_paths_are_what_they_claim() {
     let dp = cellc::model::EnergyMethod::Dp;
     let s = OperationScaling::with_method(&cell, op(&cell, "puma.creep"), cell.settings.dp, dp)
         .expect("op");
-    let c = s.curves();
+    let c = s.curves().expect("curves");
     let (tf, e) = (
         c.durations[c.durations.len() - 1],
         c.dynamic[c.dynamic.len() - 1],
@@ -601,7 +601,8 @@ fn energy_method_from_the_cell_and_the_command_line() {
     let cell = load("tests/cells/exact-paths.cell");
     let s = OperationScaling::new(&cell, op(&cell, "ur.back"), cell.settings.dp).expect("op");
     let opts = ExactOptions::default();
-    let x = ExactModel::new(&s, &opts)
+    let x = s
+        .exact_model(&opts)
         .expect("model")
         .solve(tf, &opts)
         .expect("exact");
@@ -624,13 +625,14 @@ fn energy_method_from_the_cell_and_the_command_line() {
 /// The default (exact) scaling of `id`, its energy function at `f`·T0, and the DP's there.
 fn exact_and_dp(cell: &cellc::model::Cell, id: OpId, f: f64) -> (OperationScaling, f64, f64) {
     let s = OperationScaling::new(cell, id, cell.settings.dp).expect("op");
-    let tf = f * s.dp.t0;
-    let c = s.try_curves().expect("curves");
+    let tf = f * s.t0();
+    let c = s.curves().expect("curves");
     let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
     let dp = cellc::model::EnergyMethod::Dp;
     let c = OperationScaling::with_method(cell, id, cell.settings.dp, dp)
         .expect("op")
-        .curves();
+        .curves()
+        .expect("curves");
     let d = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
     (s, e, d)
 }
@@ -644,10 +646,10 @@ fn exported_at(s: &OperationScaling, tf: f64, e: f64) -> cellc::scaling::dp::NuP
     assert!(
         tr.rel_diff.abs() < 2e-3,
         "{} J vs {} J",
-        tr.dp_energy,
+        tr.predicted,
         tr.energy
     );
-    assert!((tr.dp_energy - e).abs() <= 1e-3 * e);
+    assert!((tr.predicted - e).abs() <= 1e-3 * e);
     tr.profile.expect("profile")
 }
 
@@ -667,7 +669,7 @@ fn beyond_t_star_slower_motions_beat_finishing_and_holding() {
         .expect("T* within the range");
     let creep = pts.iter().filter(|p| p.slope > 0.0).count();
     assert!(creep >= 3, "{creep} points beyond T*");
-    let tf = 2.5 * s.dp.t0;
+    let tf = 2.5 * s.t0();
     let finish = star.energy + s.holding_powers().1 * (tf - star.duration);
     assert!(
         e < 0.95 * finish,
@@ -694,8 +696,8 @@ fn long_motions_wait_at_the_start_where_it_holds_cheaper() {
     let (start, end) = s.holding_powers();
     assert!(start < end, "{start} W at the start, {end} W at the end");
     assert!(e <= d * (1.0 + 1e-3), "exact method {e} J, DP {d} J");
-    let tf = 4.0 * s.dp.t0;
+    let tf = 4.0 * s.t0();
     let p = exported_at(&s, tf, e);
-    assert!(p.wait > 0.5 * s.dp.t0, "waits {} s", p.wait);
+    assert!(p.wait > 0.5 * s.t0(), "waits {} s", p.wait);
     assert!((p.wait + p.duration - tf).abs() < 1e-6 * tf);
 }

@@ -309,18 +309,19 @@ fn carry(regen: Regeneration) -> OperationScaling {
 #[test]
 fn robot_dp_never_loses_to_linear_scaling() {
     let s = carry(Regeneration::Bus);
-    let mut data = DpData::new(&s.dp);
-    let raw = dp::forward(&s.dp, &mut data, false);
-    let d = s.dp.durations();
+    let whole = &s.dp().expect("dp").whole;
+    let mut data = DpData::new(whole);
+    let raw = dp::forward(whole, &mut data, false);
+    let d = whole.durations();
     for (&tf, &e) in d.iter().zip(&raw) {
-        let lin = s.dp.constant_nu_energy(s.dp.t0 / tf);
-        if tf >= 1.1 * s.dp.t0 {
+        let lin = s.linear().energy(s.t0() / tf);
+        if tf >= 1.1 * s.t0() {
             assert!(e.is_finite(), "t_f = {tf}: DP infeasible");
         }
         // Near T0 the lateness grid cannot follow ν slightly below 1 (the DP is pessimistic
         // there, and the energy function takes the linear value); from 1.25 T0 on, the DP alone
         // must match or beat linear scaling within 0.5 %.
-        if tf >= 1.25 * s.dp.t0 {
+        if tf >= 1.25 * s.t0() {
             assert!(e <= lin * 1.005, "t_f = {tf}: DP {e} vs linear {lin}");
         }
     }
@@ -329,7 +330,7 @@ fn robot_dp_never_loses_to_linear_scaling() {
 #[test]
 fn robot_time_optimal_energy_matches_an_independent_integration() {
     let s = carry(Regeneration::Bus);
-    let c = s.curves();
+    let c = s.curves().expect("curves");
     // Independent: RNEA + motor model on q0 sampled every 0.5 ms, trapezoidal rule.
     let table = export::evaluate(
         &s.robot,
@@ -356,7 +357,7 @@ fn robot_time_optimal_energy_matches_an_independent_integration() {
 fn robot_traced_trajectories_keep_duration_and_energy() {
     let s = carry(Regeneration::Bus);
     for f in [1.3, 2.0, 3.5] {
-        let tf = f * s.dp.t0;
+        let tf = f * s.t0();
         for strategy in [Strategy::Dynamic, Strategy::Linear] {
             let t = trace::trace(&s, tf, strategy, 0.002).expect("trace");
             assert!(
@@ -371,7 +372,7 @@ fn robot_traced_trajectories_keep_duration_and_energy() {
                 t.rel_diff.abs() < 0.01,
                 "{strategy:?} at {f} T0: {} vs {} ({:+.3} %)",
                 t.energy,
-                t.dp_energy,
+                t.predicted,
                 100.0 * t.rel_diff
             );
             // Starts and ends at rest on the reference's end poses.
@@ -392,14 +393,14 @@ fn long_traces_pay_coulomb_friction_from_the_first_step() {
     let s =
         OperationScaling::with_method(&c, op, DpGrid::default(), cellc::model::EnergyMethod::Dp)
             .expect("scaling model");
-    let t0 = s.dp.t0;
+    let t0 = s.t0();
     for f in [3.0, 4.0, 4.75] {
         let tr = trace::trace(&s, f * t0, Strategy::Dynamic, 0.004).expect("trace");
         assert!(
             tr.rel_diff.abs() < 0.01,
             "{f} T0: recomputed {} vs DP {} ({:+.3} %)",
             tr.energy,
-            tr.dp_energy,
+            tr.predicted,
             100.0 * tr.rel_diff
         );
         let lin = trace::trace(&s, f * t0, Strategy::Linear, 0.004).expect("linear");
@@ -421,9 +422,9 @@ fn regeneration_models_are_ordered() {
     for f in [1.0, 2.0, 4.0] {
         let nu = 1.0 / f;
         let (a, b, c) = (
-            full.dp.constant_nu_energy(nu),
-            bus.dp.constant_nu_energy(nu),
-            none.dp.constant_nu_energy(nu),
+            full.linear().energy(nu),
+            bus.linear().energy(nu),
+            none.linear().energy(nu),
         );
         assert!(a <= b + 1e-9 && b <= c + 1e-9, "{a} {b} {c}");
     }
@@ -585,8 +586,11 @@ fn default_grid_matches_a_high_resolution_run() {
     };
     let fine = OperationScaling::with_method(&c, op, fine_grid, cellc::model::EnergyMethod::Dp)
         .expect("fine model");
-    let (ec, ef) = (coarse.curves(), fine.curves());
-    let t0 = coarse.dp.t0;
+    let (ec, ef) = (
+        coarse.curves().expect("curves"),
+        fine.curves().expect("curves"),
+    );
+    let t0 = coarse.t0();
     assert!((ec.durations[0] / t0 - 1.0).abs() < 1e-12);
     let mut worst = (0.0f64, 0.0);
     for (&tf, &e) in ec.durations.iter().zip(&ec.dynamic) {
@@ -612,7 +616,8 @@ fn default_grid_matches_a_high_resolution_run() {
         cellc::model::EnergyMethod::Dp,
     )
     .expect("single run")
-    .curves();
+    .curves()
+    .expect("curves");
     let at = 1.01 * t0;
     assert!(
         dynamic_at(&single, at) > 1.01 * dynamic_at(&ef, at),
@@ -630,12 +635,12 @@ fn robot_traces_just_above_t0_realise_the_energy_function() {
     // summed along the exact profile, realise the energy function within 0.5 %; the resampled
     // trajectory's energy, recomputed through RNEA, within 1 %.
     let s = carry(Regeneration::Bus);
-    let c = s.curves();
-    let t0 = s.dp.t0;
+    let c = s.curves().expect("curves");
+    let t0 = s.t0();
     for f in [1.002, 1.005, 1.01, 1.03, 1.08] {
         let tf = f * t0;
         let e = dynamic_at(&c, tf);
-        let (run, data) = s.run_at(tf);
+        let (run, data) = s.dp().expect("dp").run_at(tf);
         let p = dp::best_profile(run, &data, tf).expect("trace");
         assert!(
             (p.duration / tf - 1.0).abs() < 1e-9,
@@ -649,7 +654,7 @@ fn robot_traces_just_above_t0_realise_the_energy_function() {
             p.path_energy
         );
         // Strictly better than linear scaling there: the traced profile is the DP's own.
-        assert!(e < s.dp.constant_nu_energy(t0 / tf), "{f} T0");
+        assert!(e < s.linear().energy(t0 / tf), "{f} T0");
         let tr = trace::trace(&s, tf, Strategy::Dynamic, 0.004).expect("trace");
         assert!(tr.rel_diff.abs() < 0.01, "{f} T0: {:+.4}", tr.rel_diff);
     }

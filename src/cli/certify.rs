@@ -12,7 +12,7 @@ use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
 use crate::model::{Cell, OpId};
-use crate::scaling::exact::{ExactModel, ExactOptions, ExactSolution};
+use crate::scaling::exact::{ExactOptions, ExactSolution};
 use crate::scaling::{self, OperationScaling};
 use crate::schedule::pwl;
 
@@ -87,7 +87,7 @@ pub fn rows(
     ts: &[f64],
     opts: &ExactOptions,
 ) -> Result<Vec<Row>, String> {
-    let model = ExactModel::new(s, opts).map_err(|e| e.to_string())?;
+    let model = s.exact_model(opts).map_err(|e| e.to_string())?;
     Ok(ts
         .iter()
         .map(|&t| Row {
@@ -158,15 +158,13 @@ pub fn run(cell: &Cell, ops: &[OpId], grid: crate::model::DpGrid, at: &[String])
         let s = OperationScaling::new(cell, op, grid)
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
         let curves = s
-            .try_curves()
+            .curves()
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
         let ts = durations(cell, &curves, at)?;
         let name = cell.op(op).qualified_name();
         let rows =
             rows(&s, &curves, &ts, &opts).map_err(|e| CliError::message(format!("{name}: {e}")))?;
-        let segments = ExactModel::new(&s, &opts)
-            .map(|m| m.segments())
-            .unwrap_or(0);
+        let segments = s.exact_model(&opts).map(|m| m.segments()).unwrap_or(0);
         out::print(&table(&name, curves.t0, segments, &rows))?;
     }
     Ok(())

@@ -259,7 +259,7 @@ pub fn run(args: &Args) -> CmdResult {
             let s = scaling::OperationScaling::new(&cell, op, grid)
                 .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
             let c = s
-                .try_curves()
+                .curves()
                 .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
             vec![(cell.op(op).qualified_name(), c)]
         }
@@ -360,13 +360,13 @@ pub fn scaled_motion(
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
     let kind = match strategy {
         scaling::trace::Strategy::Dynamic => "dynamic scaling",
-        scaling::trace::Strategy::Linear => "linear scaling",
+        scaling::trace::Strategy::Linear | scaling::trace::Strategy::Clarabel => "linear scaling",
     };
     out::println(&format!(
         "{kind} to {:.4} s ({:.4} x T0): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %)",
         traced.duration,
-        traced.duration / s.dp.t0,
-        traced.dp_energy,
+        traced.duration / s.t0(),
+        traced.predicted,
         traced.energy,
         100.0 * traced.rel_diff
     ))?;
@@ -383,18 +383,19 @@ fn exact_motion(
     t: f64,
     period: f64,
 ) -> Result<(crate::trajectory::export::Sampled, f64, String), CliError> {
-    use scaling::exact::{self, ExactModel, ExactOptions};
+    use scaling::exact::{self, ExactOptions};
     let name = cell.op(op).qualified_name();
     let fail = |e: exact::ExactError| CliError::message(format!("{name}: {e}"));
     let opts = ExactOptions::default();
-    let sol = ExactModel::new(s, &opts)
+    let sol = s
+        .exact_model(&opts)
         .and_then(|m| m.solve(t, &opts))
         .map_err(fail)?;
-    let tr = exact::trace(s, &sol, period);
+    let tr = scaling::trace::solution(s, &sol, period);
     out::println(&format!(
         "exact optimum to {:.4} s ({:.4} x T0; motion {:.4} s): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %), lower bound {:.3} J, dE/dt_f {:.3} J/s",
         t,
-        t / s.dp.t0,
+        t / s.t0(),
         sol.motion_duration,
         tr.predicted,
         tr.energy,

@@ -81,7 +81,7 @@ pub fn run(args: &Args) -> CmdResult {
     let period = cell.settings.controller_period;
     let mut profiles = Vec::with_capacity(args.factors.len());
     for &factor in &args.factors {
-        let traced = scaling::trace::trace(&s, factor * s.dp.t0, strategy, period).map_err(diag)?;
+        let traced = scaling::trace::trace(&s, factor * s.t0(), strategy, period).map_err(diag)?;
         profiles.push(Profile { factor, traced });
     }
     if let Some(path) = &args.plot {
@@ -92,7 +92,7 @@ pub fn run(args: &Args) -> CmdResult {
     if args.csv {
         super::out::print(&csv(&profiles))?;
     } else {
-        super::out::print(&table(&name, s.dp.t0, &profiles))?;
+        super::out::print(&table(&name, s.t0(), &profiles))?;
     }
     Ok(())
 }
@@ -113,7 +113,7 @@ fn table(name: &str, t0: f64, profiles: &[Profile]) -> String {
             "  {:>6.2} {:>9.3} {:>12.2} {:>14.2} {:>7.2}% {:>11.1}",
             p.factor,
             t.duration,
-            t.dp_energy,
+            t.predicted,
             t.energy,
             100.0 * t.rel_diff,
             peak

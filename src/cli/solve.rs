@@ -383,8 +383,7 @@ pub fn write_trajectories(
         }
         let sc = OperationScaling::new(cell, r.op, cell.settings.dp)
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, r.op)]))?;
-        let t0 = sc.dp.t0;
-        let max = t0 * sc.dp.grid.stretch;
+        let (t0, max) = (sc.t0(), sc.max_duration());
         let (strategy, d) = match scaling {
             Scaling::Dynamic => (trace::Strategy::Dynamic, r.duration.clamp(t0, max)),
             Scaling::Linear => (trace::Strategy::Linear, r.duration.clamp(t0, max)),

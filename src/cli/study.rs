@@ -135,7 +135,9 @@ fn run_grid(
     let start = std::time::Instant::now();
     let s = OperationScaling::with_method(cell, op, grid, crate::model::EnergyMethod::Dp)
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-    let c = s.curves();
+    let c = s
+        .curves()
+        .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
     Ok((c, start.elapsed().as_secs_f64()))
 }
 

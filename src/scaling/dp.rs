@@ -43,39 +43,11 @@ mod linear;
 
 use arc::ArcStep;
 pub use arc::SUBSTEPS as ARC_SUBSTEPS;
-use linear::LinearTable;
+pub use linear::Linear;
 
 /// Most Gauss–Legendre nodes per piece (a step without breakpoints is one piece).
-pub const NQ: usize = 4;
-/// 2-point Gauss–Legendre nodes and weights on [0, 1].
-const GL2: ([f64; 2], [f64; 2]) = (
-    [0.211_324_865_405_187_1, 0.788_675_134_594_812_9],
-    [0.5, 0.5],
-);
-/// 3-point Gauss–Legendre nodes and weights on [0, 1].
-const GL3: ([f64; 3], [f64; 3]) = (
-    [0.112_701_665_379_258_3, 0.5, 0.887_298_334_620_741_7],
-    [
-        0.277_777_777_777_777_8,
-        0.444_444_444_444_444_4,
-        0.277_777_777_777_777_8,
-    ],
-);
-/// 4-point Gauss–Legendre nodes and weights on [0, 1].
-const GL4: ([f64; 4], [f64; 4]) = (
-    [
-        0.069_431_844_202_973_71,
-        0.330_009_478_207_571_9,
-        0.669_990_521_792_428_1,
-        0.930_568_155_797_026_3,
-    ],
-    [
-        0.173_927_422_568_726_93,
-        0.326_072_577_431_273_07,
-        0.326_072_577_431_273_07,
-        0.173_927_422_568_726_93,
-    ],
-);
+pub const NQ: usize = super::quad::MAX_NODES;
+use super::quad::{GL2, GL3, GL4};
 
 /// Cost of an unreachable state; finite so that the inner loop never meets `inf − inf`.
 pub(crate) const BIG: Cost = 1e30;
@@ -450,8 +422,8 @@ pub struct DpModel {
     cost_start: Vec<u32>,
     /// The path samples, for the limit checks of arcs built by the traceback.
     samples: std::sync::Arc<PathSamples>,
-    /// The quadrature nodes at constant ν, for linear scaling ([`linear`]).
-    lin: LinearTable,
+    /// Linear scaling on the same quadrature ([`linear`]).
+    linear: Linear,
     /// Singular-arc transitions ([`arc`]), step-major then target row.
     arcs: Vec<ArcStep>,
     /// First arc of each (k, l): `arc_start[k · N_ν + l]`; `N_τ · N_ν + 1` entries.
@@ -937,7 +909,7 @@ impl DpModel {
         regen: Regeneration,
         frac_rows: usize,
     ) -> Result<DpModel, DpError> {
-        let mut model = Self::baselines(samples, grid, regen, frac_rows)?;
+        let mut model = Self::without_transitions(samples, grid, regen, frac_rows)?;
         let n_nu = model.nu.len();
         model.inside = model.inside_masks();
         model.sources = (0..n_nu).map(|l| model.sources_of(l * frac_rows)).collect();
@@ -946,11 +918,9 @@ impl DpModel {
         Ok(model)
     }
 
-    /// The same model without its transitions (the cost table and the arcs, most of the
-    /// building time): enough for the baselines ([`constant_nu_energies`](Self::constant_nu_energies))
-    /// and the grids, which is all `energy_method exact` uses. The DP itself must not run on
-    /// it ([`has_transitions`](Self::has_transitions)).
-    pub fn baselines(
+    /// The model up to its transitions (the cost table and the arcs, which [`new`](Self::new)
+    /// adds): grids, path tables, admissible u per node, linear scaling.
+    fn without_transitions(
         samples: &PathSamples,
         grid: DpGrid,
         regen: Regeneration,
@@ -1004,7 +974,9 @@ impl DpModel {
                 uint.push(u_interval(rows, &bounds, v));
             }
         }
-        let mut model = DpModel {
+        let linear =
+            Linear::from_tables(&tables, samples, node_rows.clone(), bounds.clone(), regen);
+        let model = DpModel {
             grid,
             regen,
             t0,
@@ -1027,18 +999,11 @@ impl DpModel {
             step_costs: Vec::new(),
             cost_start: Vec::new(),
             samples: std::sync::Arc::new(samples.clone()),
-            lin: LinearTable::default(),
+            linear,
             arcs: Vec::new(),
             arc_start: Vec::new(),
         };
-        model.lin = model.linear_table();
         Ok(model)
-    }
-
-    /// Whether the DP can run on this model (built by [`new`](Self::new), not
-    /// [`baselines`](Self::baselines)).
-    pub fn has_transitions(&self) -> bool {
-        self.sources.len() == self.nu.len()
     }
 
     /// The transition costs of every step k ≥ 1 into every grid row, evaluated [`LANES`] at a
@@ -1294,26 +1259,20 @@ impl DpModel {
     }
 
     /// Energy of the whole path at constant ν (linear time scaling to duration T0/ν), J;
-    /// `INFINITY` if a limit is broken.
+    /// `INFINITY` if a limit is broken ([`Linear::energy`]).
     pub fn constant_nu_energy(&self, nu: f64) -> f64 {
-        self.constant_nu_energies(&[nu])[0]
+        self.linear.energy(nu)
     }
 
-    /// [`constant_nu_energy`](Self::constant_nu_energy) at every ν of `nus`, from the table of
-    /// the quadrature's nodes ([`linear`]); `INFINITY` where u = 0 breaks a limit at a node.
+    /// [`constant_nu_energy`](Self::constant_nu_energy) at every ν of `nus`
+    /// ([`Linear::energies`]).
     pub fn constant_nu_energies(&self, nus: &[f64]) -> Vec<f64> {
-        nus.iter()
-            .map(|&nu| {
-                let ok = nu > 0.0
-                    && (0..=self.grid.n_tau)
-                        .all(|k| admits_rows(self.rows_at_node(k), &self.bounds, nu, 0.0));
-                if ok {
-                    self.linear_sum(&self.lin, nu) / nu
-                } else {
-                    f64::INFINITY
-                }
-            })
-            .collect()
+        self.linear.energies(nus)
+    }
+
+    /// Linear scaling on this model's quadrature.
+    pub fn linear(&self) -> &Linear {
+        &self.linear
     }
 
     /// The singular-arc transitions of step k into grid row l.
@@ -1535,13 +1494,6 @@ fn first_step(model: &DpModel, data: &mut DpData) {
 /// trajectory reaches). With `keep`, every layer is stored in `data` for [`trace_nu`].
 pub fn forward(model: &DpModel, data: &mut DpData, keep: bool) -> Vec<f64> {
     let nt = model.grid.n_t;
-    debug_assert!(
-        model.has_transitions(),
-        "the DP runs on a baselines-only model"
-    );
-    if !model.has_transitions() {
-        return vec![f64::INFINITY; nt];
-    }
     let n_nu = model.nu.len();
     let n_rows = model.vnu.len();
     let n_tau = model.grid.n_tau;
@@ -1723,8 +1675,8 @@ pub struct NuProfile {
 
 impl NuProfile {
     /// The profile as a τ(t) timing.
-    pub fn timing(&self) -> super::exact::Timing {
-        super::exact::Timing {
+    pub fn timing(&self) -> super::timing::Timing {
+        super::timing::Timing {
             tau: self.tau.clone(),
             nu: self.nu.clone(),
             t: self.t.clone(),
@@ -1989,24 +1941,7 @@ fn profile_from_nodes(
 impl DpModel {
     /// The ν profile of linear scaling to `duration` (constant ν = T0/t_f, u = 0).
     pub fn linear_profile(&self, duration: f64) -> NuProfile {
-        let n_tau = self.grid.n_tau;
-        let nu = (self.t0 / duration).clamp(0.0, 1.0);
-        let h = if nu > 0.0 {
-            self.delta / nu
-        } else {
-            f64::INFINITY
-        };
-        let e = self.constant_nu_energy(nu);
-        NuProfile {
-            tau: (0..=n_tau).map(|k| k as f64 * self.delta).collect(),
-            nu: vec![nu; n_tau + 1],
-            t: (0..=n_tau).map(|k| k as f64 * h).collect(),
-            u: vec![0.0; n_tau],
-            duration: n_tau as f64 * h,
-            wait: 0.0,
-            dp_energy: e,
-            path_energy: e,
-        }
+        self.linear.profile(duration)
     }
 }
 

@@ -2,17 +2,32 @@
 //!
 //! In: a motion operation's time-optimal reference q0(τ) (from [`crate::trajectory`]) and its
 //! robot's dynamics and motors (from [`crate::dynamics`]). Out: [`EnergyCurves`] — the least
-//! energy for every execution time on a grid from T0 to `stretch · T0` from one DP run (paper
-//! section II, [`dp`]), with the linear-scaling and no-scaling baselines — and, at any duration,
-//! the energy-optimal trajectory resampled at the controller rate ([`trace`]).
+//! energy for every execution time from T0 to `stretch · T0`, with the linear-scaling and
+//! no-scaling baselines — and, at any duration, the energy-optimal trajectory resampled at the
+//! controller rate ([`trace`]).
+//!
+//! Two methods compute the dynamic function ([`Method`], the cell's `energy_method`):
+//! - `exact` (the default): exact points of the convex formulation swept by a banded barrier
+//!   method ([`exact::barrier`] on [`exact::model`]), within 0.07 % of the discretised
+//!   optimum where the duration binds;
+//! - `dp`: the paper's dynamic programme over (t, ν) ([`dp`], section II), one run for the
+//!   whole curve; coarser (up to 1.5 % above the optimum under `bus` and `none`), and the
+//!   choice for the paper's own method, its convergence study (`cellc study`), or a
+//!   comparison against it.
 //!
 //! Pipeline per operation ([`OperationScaling::new`]): robot model → reference → path-projected
-//! samples ([`projected`], inverse dynamics once per sample) → [`dp::DpModel`] → forward run.
+//! samples ([`projected`], inverse dynamics once per sample) → linear baseline
+//! ([`dp::Linear`]) and the method's model → energy function; [`trace`] samples a scaling
+//! through [`timing`], and [`exact::clarabel`] checks any value with a conic solver.
 
 pub mod dp;
 pub mod exact;
 pub mod projected;
+pub mod quad;
+pub mod timing;
 pub mod trace;
+
+use std::borrow::Cow;
 
 use rayon::prelude::*;
 
@@ -20,10 +35,11 @@ use crate::dynamics::{self, DynamicsError, RobotModel};
 use crate::energy;
 use crate::model::{Cell, DpGrid, EnergyMethod, OpId, OperationKind, Regeneration};
 use crate::trajectory::{self, Reference, TrajectoryError};
-use dp::{DpData, DpError, DpModel};
+use dp::{DpData, DpError, DpModel, Linear};
 use exact::barrier::{Barrier, CurveOptions, CurvePoint};
 use exact::{ExactModel, ExactOptions};
-use projected::{JointDrive, JointRow, PathSamples, SampleError, SampleLayout};
+use projected::SampleError;
+pub use projected::{RowScratch, joint_drives, path_samples, project_rows};
 
 /// Energy functions of one motion operation on a common t_f grid.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,221 +84,68 @@ pub enum ScalingError {
     Exact(#[from] exact::ExactError),
 }
 
-/// Everything the DP, the baselines and the traceback need for one operation.
+/// Everything the methods, the baselines and the traceback need for one operation.
 #[derive(Debug, Clone)]
 pub struct OperationScaling {
     /// The robot's dynamics and motors.
     pub robot: RobotModel,
     /// The time-optimal reference q0(τ).
     pub reference: Reference,
+    /// Grid sizes and stretch (the DP's grid; the exact method uses N_τ and the stretch).
+    grid: DpGrid,
+    /// Regeneration model.
+    regen: Regeneration,
+    /// Linear scaling, the baseline of both methods.
+    linear: Linear,
+    /// How the dynamic energy function is computed, with what that needs.
+    method: Method,
+}
+
+/// How the dynamic energy function of an operation is computed, with the model each method
+/// needs.
+#[derive(Debug, Clone)]
+pub enum Method {
+    /// The paper's DP: the whole range and the refinement runs near T0 (boxed: the runs hold
+    /// their tables behind vectors, but the models' headers alone are large).
+    Dp(Box<DpRuns>),
+    /// The exact method: points of the convex formulation by the barrier method, on this model
+    /// (default options).
+    Exact(ExactModel),
+}
+
+/// The DP runs of one operation.
+#[derive(Debug, Clone)]
+pub struct DpRuns {
     /// The DP model of the whole range, T0 to stretch·T0 (the grid's run 0).
-    pub dp: DpModel,
+    pub whole: DpModel,
     /// The refinement runs near T0 (runs 1..=refine of [`DpGrid::level`]): ever shorter ranges
     /// with ever finer lateness steps, on the same path samples.
     pub fine: Vec<DpModel>,
-    /// How [`try_curves`](Self::try_curves) computes the dynamic energy function (the cell's
-    /// `energy_method`; the DP for [`from_parts`](Self::from_parts)). Private: a model built
-    /// for the exact method cannot run the DP.
-    method: EnergyMethod,
 }
 
-/// Motor constants of a robot in the DP's form.
-pub fn joint_drives(robot: &RobotModel) -> Vec<JointDrive> {
-    robot
-        .joints
-        .iter()
-        .map(|j| {
-            let d = &j.drive;
-            JointDrive::from_motor(d.resistance, d.torque_constant, d.back_emf, d.gear)
-        })
-        .collect()
-}
-
-/// Scratch of [`project_rows`]: RNEA data and joint buffers, built once per robot.
-pub struct RowScratch {
-    data: dynamics::Data,
-    pc: dynamics::PathCoefficients,
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-}
-
-impl RowScratch {
-    /// Scratch for `robot`.
-    pub fn new(robot: &RobotModel) -> RowScratch {
-        let dof = robot.dof();
-        RowScratch {
-            data: dynamics::Data::new(robot),
-            pc: dynamics::PathCoefficients::new(dof),
-            q: vec![0.0; dof],
-            dq: vec![0.0; dof],
-            ddq: vec![0.0; dof],
-        }
-    }
-}
-
-/// The path-projected rows of eq. (5) of `reference` on `robot` at `tau` (three RNEA passes),
-/// one per joint into `rows`; the one place the DP and the exact solver take them from.
-pub fn project_rows(
-    robot: &RobotModel,
-    reference: &Reference,
-    tau: f64,
-    w: &mut RowScratch,
-    rows: &mut [JointRow],
-) {
-    reference.eval(tau, &mut w.q, &mut w.dq, &mut w.ddq);
-    dynamics::project(robot, &mut w.data, &w.q, &w.dq, &w.ddq, &mut w.pc);
-    let at_end = tau >= reference.t0;
-    for (i, r) in rows.iter_mut().enumerate() {
-        // Coulomb friction acts as soon as the joint moves. At the path's rest ends
-        // (q' = 0) take the direction it moves in next to them (q'' at the start, −q''
-        // at the end), not sign(0) = 0: otherwise the coefficients interpolated over
-        // the first and last sub-step carry less friction than the moving robot has,
-        // and at long durations the optimum creeps there (puma.reach at 4.75·T0: 3.7 %
-        // below the energy recomputed from its own trajectory).
-        let (dq, ddq) = (w.dq[i], w.ddq[i]);
-        let coulomb = if dq == 0.0 {
-            let dir = if at_end { -ddq } else { ddq };
-            let f = robot.joints.get(i).map_or(0.0, |j| j.coulomb);
-            if dir > 0.0 {
-                f
-            } else if dir < 0.0 {
-                -f
-            } else {
-                0.0
-            }
-        } else {
-            w.pc.coulomb[i]
-        };
-        *r = JointRow {
-            a: w.pc.a[i],
-            b: w.pc.b[i],
-            c: w.pc.c[i],
-            d: w.pc.g[i] + coulomb,
-            dq,
-            ddq,
-        };
-    }
-}
-
-/// Path-projected samples of `reference` on `robot` for `steps` DP steps of `sub` sub-samples,
-/// split at the reference's breakpoints ([`Reference::breakpoints`], one-sided samples at
-/// each); inverse dynamics (three RNEA passes) once per sample.
-pub fn path_samples(
-    robot: &RobotModel,
-    reference: &Reference,
-    steps: usize,
-    sub: usize,
-) -> Result<PathSamples, SampleError> {
-    let mut w = RowScratch::new(robot);
-    let layout = SampleLayout {
-        steps,
-        sub,
-        breakpoints: reference.breakpoints(),
-    };
-    PathSamples::from_fn(
-        reference.t0,
-        &layout,
-        joint_drives(robot),
-        robot.joint_bounds(),
-        |tau, rows: &mut [JointRow]| -> Result<(), SampleError> {
-            project_rows(robot, reference, tau, &mut w, rows);
-            Ok(())
-        },
-    )
-}
-
-impl OperationScaling {
-    /// Builds the robot model, the reference and the DP model of motion `op` with `grid`.
-    pub fn new(cell: &Cell, op: OpId, grid: DpGrid) -> Result<OperationScaling, ScalingError> {
-        Self::with_method(cell, op, grid, cell.settings.energy_method)
-    }
-
-    /// The same with `method` instead of the cell's `energy_method`.
-    pub fn with_method(
-        cell: &Cell,
-        op: OpId,
-        grid: DpGrid,
-        method: EnergyMethod,
-    ) -> Result<OperationScaling, ScalingError> {
-        let operation = cell.operations.get(op.0).ok_or(ScalingError::NotAMotion)?;
-        if !matches!(operation.kind, OperationKind::Move(_)) {
-            return Err(ScalingError::NotAMotion);
-        }
-        DpModel::check_grid(&grid)?;
-        let decl = cell
-            .robots
-            .get(operation.robot.0)
-            .ok_or(ScalingError::NotAMotion)?;
-        let robot = RobotModel::from_robot(decl).map_err(ScalingError::Dynamics)?;
-        let reference =
-            trajectory::reference(cell, op, &robot).map_err(ScalingError::Trajectory)?;
-        Self::from_parts_with(robot, reference, grid, cell.settings.regeneration, method)
-    }
-
-    /// The same from a robot model and a reference already at hand, with the DP.
-    pub fn from_parts(
-        robot: RobotModel,
-        reference: Reference,
+impl DpRuns {
+    /// Every run of `grid` on `samples`: the whole range first, then the refinement runs (one
+    /// ν grid, so one cost table reused on each lateness grid).
+    fn new(
+        samples: &projected::PathSamples,
         grid: DpGrid,
         regen: Regeneration,
-    ) -> Result<OperationScaling, ScalingError> {
-        Self::from_parts_with(robot, reference, grid, regen, EnergyMethod::Dp)
-    }
-
-    /// [`from_parts`](Self::from_parts) with `method`: for the exact method the DP model is
-    /// built for the baselines only ([`DpModel::baselines`]) and has no refinement runs, so
-    /// the DP functions ([`curves`](Self::curves) and the others that run it) need the DP.
-    pub fn from_parts_with(
-        robot: RobotModel,
-        reference: Reference,
-        grid: DpGrid,
-        regen: Regeneration,
-        method: EnergyMethod,
-    ) -> Result<OperationScaling, ScalingError> {
-        let samples = path_samples(&robot, &reference, grid.n_tau, dp::DEFAULT_SUB)?;
-        if method == EnergyMethod::Exact {
-            let dp = DpModel::baselines(&samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
-            return Ok(OperationScaling {
-                robot,
-                reference,
-                dp,
-                fine: Vec::new(),
-                method,
-            });
-        }
-        let dp = DpModel::new(&samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
-        // The refinement runs share one ν grid: one cost table, reused on each lateness grid.
+    ) -> Result<DpRuns, DpError> {
+        let whole = DpModel::new(samples, grid, regen, dp::DEFAULT_FRAC_ROWS)?;
         let mut fine: Vec<DpModel> = Vec::with_capacity(grid.refine);
         for g in (1..=grid.refine).filter_map(|j| grid.level(j)) {
             let m = match fine.first().and_then(|f| f.with_lateness(g)) {
                 Some(m) => m,
-                None => DpModel::new(&samples, g, regen, dp::DEFAULT_FRAC_ROWS)?,
+                None => DpModel::new(samples, g, regen, dp::DEFAULT_FRAC_ROWS)?,
             };
             fine.push(m);
         }
-        Ok(OperationScaling {
-            robot,
-            reference,
-            dp,
-            fine,
-            method: EnergyMethod::Dp,
-        })
-    }
-
-    /// How the dynamic energy function is computed.
-    pub fn method(&self) -> EnergyMethod {
-        self.method
-    }
-
-    /// Switches to the exact method (the DP model stays, for the baselines).
-    pub fn use_exact(&mut self) {
-        self.method = EnergyMethod::Exact;
+        Ok(DpRuns { whole, fine })
     }
 
     /// Every run: the whole range first, then the refinement runs.
     pub fn models(&self) -> impl Iterator<Item = &DpModel> {
-        std::iter::once(&self.dp).chain(&self.fine)
+        std::iter::once(&self.whole).chain(&self.fine)
     }
 
     /// The dynamic energy function of every run ([`dp::energy_function`]) merged: each run's
@@ -323,22 +186,168 @@ impl OperationScaling {
                 best = Some((m, e));
             }
         }
-        let m = best.map_or(&self.dp, |b| b.0);
+        let m = best.map_or(&self.whole, |b| b.0);
         let mut data = DpData::new(m);
         dp::forward(m, &mut data, true);
         (m, data)
     }
 
     /// What a trace at `duration` needs, with every run computed once: the duration of the
-    /// motion the energy function stands for ([`motion_duration`](Self::motion_duration)), the
-    /// run its value comes from (layers kept) and the end pose's holding power.
-    pub fn trace_run(&self, duration: f64) -> (f64, &DpModel, DpData, f64) {
+    /// motion the energy function stands for (it may finish early and hold still at power
+    /// `hold`, W; [`finish_then_hold`]) and the run its value comes from (layers kept).
+    pub fn trace_run(&self, duration: f64, hold: f64) -> (f64, &DpModel, DpData) {
         let runs = self.runs();
         let (ts, vs) = merge_runs(&runs);
-        let hold = self.holding_powers().1;
         let motion = motion_at(&ts, &vs, hold, duration);
         let (m, data) = self.run_kept(&runs, motion);
-        (motion, m, data, hold)
+        (motion, m, data)
+    }
+
+    /// The duration of the motion that the energy function at `duration` stands for: `duration`
+    /// itself, or a shorter one followed by holding still at power `hold` when that is cheaper
+    /// ([`finish_then_hold`]).
+    pub fn motion_duration(&self, duration: f64, hold: f64) -> f64 {
+        let (ts, vs) = self.dynamic_curve();
+        motion_at(&ts, &vs, hold, duration)
+    }
+}
+
+impl OperationScaling {
+    /// Builds the robot model, the reference and the model of the cell's `energy_method` for
+    /// motion `op` with `grid`.
+    pub fn new(cell: &Cell, op: OpId, grid: DpGrid) -> Result<OperationScaling, ScalingError> {
+        Self::with_method(cell, op, grid, cell.settings.energy_method)
+    }
+
+    /// The same with `method` instead of the cell's `energy_method`.
+    pub fn with_method(
+        cell: &Cell,
+        op: OpId,
+        grid: DpGrid,
+        method: EnergyMethod,
+    ) -> Result<OperationScaling, ScalingError> {
+        let operation = cell.operations.get(op.0).ok_or(ScalingError::NotAMotion)?;
+        if !matches!(operation.kind, OperationKind::Move(_)) {
+            return Err(ScalingError::NotAMotion);
+        }
+        DpModel::check_grid(&grid)?;
+        let decl = cell
+            .robots
+            .get(operation.robot.0)
+            .ok_or(ScalingError::NotAMotion)?;
+        let robot = RobotModel::from_robot(decl).map_err(ScalingError::Dynamics)?;
+        let reference =
+            trajectory::reference(cell, op, &robot).map_err(ScalingError::Trajectory)?;
+        Self::from_parts_with(robot, reference, grid, cell.settings.regeneration, method)
+    }
+
+    /// The same from a robot model and a reference already at hand, with the DP.
+    pub fn from_parts(
+        robot: RobotModel,
+        reference: Reference,
+        grid: DpGrid,
+        regen: Regeneration,
+    ) -> Result<OperationScaling, ScalingError> {
+        Self::from_parts_with(robot, reference, grid, regen, EnergyMethod::Dp)
+    }
+
+    /// [`from_parts`](Self::from_parts) with `method`: the DP builds its runs, the exact
+    /// method its model; both the linear baseline on the DP's path samples.
+    pub fn from_parts_with(
+        robot: RobotModel,
+        reference: Reference,
+        grid: DpGrid,
+        regen: Regeneration,
+        method: EnergyMethod,
+    ) -> Result<OperationScaling, ScalingError> {
+        let samples = path_samples(&robot, &reference, grid.n_tau, dp::DEFAULT_SUB)?;
+        DpModel::check_grid(&grid)?;
+        let (linear, method) = match method {
+            EnergyMethod::Dp => {
+                let runs = DpRuns::new(&samples, grid, regen)?;
+                (runs.whole.linear().clone(), Method::Dp(Box::new(runs)))
+            }
+            EnergyMethod::Exact => {
+                let hold = holding_powers(&robot, &reference);
+                let m = ExactModel::new(
+                    &robot,
+                    &reference,
+                    (grid.n_tau, regen),
+                    hold,
+                    &ExactOptions::default(),
+                )?;
+                (Linear::new(&samples, regen)?, Method::Exact(m))
+            }
+        };
+        Ok(OperationScaling {
+            robot,
+            reference,
+            grid,
+            regen,
+            linear,
+            method,
+        })
+    }
+
+    /// Which method computes the dynamic energy function.
+    pub fn method(&self) -> EnergyMethod {
+        match self.method {
+            Method::Dp(_) => EnergyMethod::Dp,
+            Method::Exact(_) => EnergyMethod::Exact,
+        }
+    }
+
+    /// The DP runs, when the DP is the method.
+    pub fn dp(&self) -> Option<&DpRuns> {
+        match &self.method {
+            Method::Dp(r) => Some(r),
+            Method::Exact(_) => None,
+        }
+    }
+
+    /// Switches to the exact method (the linear baseline stays).
+    pub fn use_exact(&mut self) -> Result<(), ScalingError> {
+        if let Method::Dp(_) = self.method {
+            let m = self.exact_model(&ExactOptions::default())?;
+            self.method = Method::Exact(m);
+        }
+        Ok(())
+    }
+
+    /// The exact model of this operation with `opts` (the Clarabel check builds its own).
+    pub fn exact_model(&self, opts: &ExactOptions) -> Result<ExactModel, exact::ExactError> {
+        ExactModel::new(
+            &self.robot,
+            &self.reference,
+            (self.grid.n_tau, self.regen),
+            self.holding_powers(),
+            opts,
+        )
+    }
+
+    /// T0, s.
+    pub fn t0(&self) -> f64 {
+        self.reference.t0
+    }
+
+    /// The grid (sizes and stretch).
+    pub fn grid(&self) -> DpGrid {
+        self.grid
+    }
+
+    /// The longest duration, s: stretch·T0.
+    pub fn max_duration(&self) -> f64 {
+        self.grid.stretch * self.t0()
+    }
+
+    /// Regeneration model.
+    pub fn regen(&self) -> Regeneration {
+        self.regen
+    }
+
+    /// Linear scaling (the baseline).
+    pub fn linear(&self) -> &Linear {
+        &self.linear
     }
 
     /// What the exact method's function pays for the time a motion leaves: holding still at
@@ -351,37 +360,32 @@ impl OperationScaling {
 
     /// Holding power at the reference's start and end poses, W.
     pub fn holding_powers(&self) -> (f64, f64) {
-        let dof = self.robot.dof();
-        let mut data = dynamics::Data::new(&self.robot);
-        let (mut q, mut dq, mut ddq) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
-        self.reference.eval(0.0, &mut q, &mut dq, &mut ddq);
-        let start = energy::holding_power(&self.robot, &mut data, &q);
-        self.reference
-            .eval(self.reference.t0, &mut q, &mut dq, &mut ddq);
-        let end = energy::holding_power(&self.robot, &mut data, &q);
-        (start, end)
+        holding_powers(&self.robot, &self.reference)
     }
 
-    /// Runs the DP (every run, [`dynamic_curve`](Self::dynamic_curve)), lets each duration
-    /// finish early and hold ([`finish_then_hold`]), and adds the baselines on its t_f points.
-    pub fn curves(&self) -> EnergyCurves {
-        let (durations, dynamic) = self.dynamic_curve();
+    /// The energy functions by the method: for the DP every run
+    /// ([`DpRuns::dynamic_curve`]), each duration allowed to finish early and hold still at
+    /// the end pose ([`finish_then_hold`]); for the exact method its points
+    /// ([`exact_points`](Self::exact_points)), then the last motion and holding still up to
+    /// stretch·T0, and at every duration the least of the motion there and a shorter one with
+    /// the rest held still ([`idle_power`](Self::idle_power)). The baselines on the same
+    /// durations.
+    pub fn curves(&self) -> Result<EnergyCurves, ScalingError> {
+        let runs = match &self.method {
+            Method::Dp(runs) => runs,
+            Method::Exact(m) => return self.exact_curves(m),
+        };
+        let (durations, dynamic) = runs.dynamic_curve();
         let (dynamic, _) = finish_then_hold(&durations, &dynamic, self.holding_powers().1);
-        self.curves_from(durations, dynamic)
+        Ok(self.curves_from(durations, dynamic))
     }
 
-    /// The energy functions by [`method`](Self::method): [`curves`](Self::curves) for the DP;
-    /// for the exact method its points ([`exact_points`](Self::exact_points)), then the last
-    /// motion and holding still up to stretch·T0, and at every duration the least of the
-    /// motion there and a shorter one with the rest held still ([`idle_power`](Self::idle_power)).
-    pub fn try_curves(&self) -> Result<EnergyCurves, ScalingError> {
-        if self.method == EnergyMethod::Dp {
-            return Ok(self.curves());
-        }
-        let (_, pts) = self.exact_points()?;
+    /// [`curves`](Self::curves) of the exact method on `m`.
+    fn exact_curves(&self, m: &ExactModel) -> Result<EnergyCurves, ScalingError> {
+        let pts = self.points_on(m)?;
         let mut durations: Vec<f64> = pts.iter().map(|p| p.duration).collect();
         let mut dynamic: Vec<f64> = pts.iter().map(|p| p.energy).collect();
-        let top = self.dp.grid.stretch * self.dp.t0;
+        let top = self.max_duration();
         let hold = self.idle_power();
         if let (Some(&t), Some(&e)) = (durations.last(), dynamic.last())
             && t < top * (1.0 - 1e-12)
@@ -391,7 +395,7 @@ impl OperationScaling {
         }
         // The points' chord, also on a grid for the baselines: linear scaling's energy is
         // exact at every duration, and its own curve needs more points than the exact one.
-        let grid = with_baseline_grid(&durations, self.dp.t0, top);
+        let grid = with_baseline_grid(&durations, self.t0(), top);
         let chord: Vec<f64> = grid
             .iter()
             .map(|&t| interp_at(&durations, &dynamic, t))
@@ -400,31 +404,49 @@ impl OperationScaling {
         Ok(self.curves_from(grid, dynamic))
     }
 
+    /// The exact method's model: the method's own, or one built with default options when the
+    /// DP is the method.
+    fn exact_or_built(&self) -> Result<Cow<'_, ExactModel>, ScalingError> {
+        match &self.method {
+            Method::Exact(m) => Ok(Cow::Borrowed(m)),
+            Method::Dp(_) => Ok(Cow::Owned(self.exact_model(&ExactOptions::default())?)),
+        }
+    }
+
     /// The exact method's points (`scaling::exact::barrier`) from T0 to the duration where
     /// slowing down stops saving energy or to stretch·T0 (the last point then exactly there),
     /// with the model they were computed on.
-    pub fn exact_points(&self) -> Result<(ExactModel, Vec<CurvePoint>), ScalingError> {
-        let m = ExactModel::new(self, &ExactOptions::default())?;
-        let top = self.dp.grid.stretch * self.dp.t0;
+    pub fn exact_points(&self) -> Result<(Cow<'_, ExactModel>, Vec<CurvePoint>), ScalingError> {
+        let m = self.exact_or_built()?;
+        let pts = self.points_on(&m)?;
+        Ok((m, pts))
+    }
+
+    /// The points of [`exact_points`](Self::exact_points) on `m`.
+    fn points_on(&self, m: &ExactModel) -> Result<Vec<CurvePoint>, ScalingError> {
+        let top = self.max_duration();
         let opts = CurveOptions {
-            stretch: self.dp.grid.stretch,
+            stretch: self.grid.stretch,
             ..CurveOptions::default()
         };
-        let mut b = Barrier::new(&m);
+        let mut b = Barrier::new(m);
         let mut pts = b.curve(&opts)?;
         if pts.last().is_some_and(|p| p.duration > top) {
             let end = b.at_most(top, &pts)?;
             pts.retain(|p| p.duration < end.duration);
             pts.push(end);
         }
-        Ok((m, pts))
+        Ok(pts)
     }
 
     /// The exact method's motion for duration `duration`: the optimum with duration at most
     /// `duration` (shorter only where that and holding still for the rest is cheaper,
     /// [`idle_power`](Self::idle_power); the trajectory then holds still, at the start first or
     /// at the end after).
-    pub fn exact_motion(&self, duration: f64) -> Result<(ExactModel, CurvePoint), ScalingError> {
+    pub fn exact_motion(
+        &self,
+        duration: f64,
+    ) -> Result<(Cow<'_, ExactModel>, CurvePoint), ScalingError> {
         let (m, pts) = self.exact_points()?;
         let ts: Vec<f64> = pts.iter().map(|p| p.duration).collect();
         let es: Vec<f64> = pts.iter().map(|p| p.energy).collect();
@@ -433,21 +455,13 @@ impl OperationScaling {
         Ok((m, p))
     }
 
-    /// The duration of the motion that the energy function at `duration` stands for: `duration`
-    /// itself, or a shorter one followed by holding still at the end pose when that is cheaper
-    /// ([`finish_then_hold`]).
-    pub fn motion_duration(&self, duration: f64) -> f64 {
-        let (ts, vs) = self.dynamic_curve();
-        motion_at(&ts, &vs, self.holding_powers().1, duration)
-    }
-
-    /// The baselines around a DP result at `durations`.
+    /// The baselines around a dynamic energy function at `durations`.
     pub fn curves_from(&self, durations: Vec<f64>, dynamic: Vec<f64>) -> EnergyCurves {
-        let t0 = self.dp.t0;
+        let t0 = self.t0();
         let (hold_start, hold_end) = self.holding_powers();
         let nus: Vec<f64> = durations.iter().map(|&tf| (t0 / tf).min(1.0)).collect();
-        let linear = self.dp.constant_nu_energies(&nus);
-        let e0 = self.dp.constant_nu_energy(1.0);
+        let linear = self.linear.energies(&nus);
+        let e0 = self.linear.energy(1.0);
         let none = durations
             .iter()
             .map(|&tf| e0 + hold_end * (tf - t0))
@@ -462,6 +476,18 @@ impl OperationScaling {
             hold_power_start: hold_start,
         }
     }
+}
+
+/// Holding power of `robot` at the start and end poses of `reference`, W.
+pub fn holding_powers(robot: &RobotModel, reference: &Reference) -> (f64, f64) {
+    let dof = robot.dof();
+    let mut data = dynamics::Data::new(robot);
+    let (mut q, mut dq, mut ddq) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
+    reference.eval(0.0, &mut q, &mut dq, &mut ddq);
+    let start = energy::holding_power(robot, &mut data, &q);
+    reference.eval(reference.t0, &mut q, &mut dq, &mut ddq);
+    let end = energy::holding_power(robot, &mut data, &q);
+    (start, end)
 }
 
 /// The energy function of a motion that may finish early and then hold still at its end pose
@@ -601,7 +627,7 @@ pub fn cell_energy_with(
                 return Ok(None);
             }
             let s = OperationScaling::new(cell, OpId(i), grid)?;
-            let c = s.try_curves()?;
+            let c = s.curves()?;
             progress();
             Ok(Some(c))
         })

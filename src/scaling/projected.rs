@@ -37,6 +37,8 @@ impl JointDrive {
 }
 
 pub use crate::dynamics::JointBounds;
+use crate::dynamics::{self, RobotModel};
+use crate::trajectory::Reference;
 
 /// One joint at one τ sample: torque coefficients of eq. (5) and the path derivatives.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -368,4 +370,110 @@ pub(crate) fn widened<'a>(
         }
     }
     bounds
+}
+
+/// Motor constants of a robot in the DP's form.
+pub fn joint_drives(robot: &RobotModel) -> Vec<JointDrive> {
+    robot
+        .joints
+        .iter()
+        .map(|j| {
+            let d = &j.drive;
+            JointDrive::from_motor(d.resistance, d.torque_constant, d.back_emf, d.gear)
+        })
+        .collect()
+}
+
+/// Scratch of [`project_rows`]: RNEA data and joint buffers, built once per robot.
+pub struct RowScratch {
+    data: dynamics::Data,
+    pc: dynamics::PathCoefficients,
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+}
+
+impl RowScratch {
+    /// Scratch for `robot`.
+    pub fn new(robot: &RobotModel) -> RowScratch {
+        let dof = robot.dof();
+        RowScratch {
+            data: dynamics::Data::new(robot),
+            pc: dynamics::PathCoefficients::new(dof),
+            q: vec![0.0; dof],
+            dq: vec![0.0; dof],
+            ddq: vec![0.0; dof],
+        }
+    }
+}
+
+/// The path-projected rows of eq. (5) of `reference` on `robot` at `tau` (three RNEA passes),
+/// one per joint into `rows`; the one place the DP and the exact solver take them from.
+pub fn project_rows(
+    robot: &RobotModel,
+    reference: &Reference,
+    tau: f64,
+    w: &mut RowScratch,
+    rows: &mut [JointRow],
+) {
+    reference.eval(tau, &mut w.q, &mut w.dq, &mut w.ddq);
+    dynamics::project(robot, &mut w.data, &w.q, &w.dq, &w.ddq, &mut w.pc);
+    let at_end = tau >= reference.t0;
+    for (i, r) in rows.iter_mut().enumerate() {
+        // Coulomb friction acts as soon as the joint moves. At the path's rest ends
+        // (q' = 0) take the direction it moves in next to them (q'' at the start, −q''
+        // at the end), not sign(0) = 0: otherwise the coefficients interpolated over
+        // the first and last sub-step carry less friction than the moving robot has,
+        // and at long durations the optimum creeps there (puma.reach at 4.75·T0: 3.7 %
+        // below the energy recomputed from its own trajectory).
+        let (dq, ddq) = (w.dq[i], w.ddq[i]);
+        let coulomb = if dq == 0.0 {
+            let dir = if at_end { -ddq } else { ddq };
+            let f = robot.joints.get(i).map_or(0.0, |j| j.coulomb);
+            if dir > 0.0 {
+                f
+            } else if dir < 0.0 {
+                -f
+            } else {
+                0.0
+            }
+        } else {
+            w.pc.coulomb[i]
+        };
+        *r = JointRow {
+            a: w.pc.a[i],
+            b: w.pc.b[i],
+            c: w.pc.c[i],
+            d: w.pc.g[i] + coulomb,
+            dq,
+            ddq,
+        };
+    }
+}
+
+/// Path-projected samples of `reference` on `robot` for `steps` DP steps of `sub` sub-samples,
+/// split at the reference's breakpoints ([`Reference::breakpoints`], one-sided samples at
+/// each); inverse dynamics (three RNEA passes) once per sample.
+pub fn path_samples(
+    robot: &RobotModel,
+    reference: &Reference,
+    steps: usize,
+    sub: usize,
+) -> Result<PathSamples, SampleError> {
+    let mut w = RowScratch::new(robot);
+    let layout = SampleLayout {
+        steps,
+        sub,
+        breakpoints: reference.breakpoints(),
+    };
+    PathSamples::from_fn(
+        reference.t0,
+        &layout,
+        joint_drives(robot),
+        robot.joint_bounds(),
+        |tau, rows: &mut [JointRow]| -> Result<(), SampleError> {
+            project_rows(robot, reference, tau, &mut w, rows);
+            Ok(())
+        },
+    )
 }

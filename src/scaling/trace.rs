@@ -1,24 +1,29 @@
 //! Traceback: the energy-optimal trajectory at one duration, resampled at the controller rate,
 //! with its energy recomputed independently.
 //!
-//! In: an [`OperationScaling`], a duration t_f in `[T0, stretch·T0]`, a strategy (dynamic or
-//! linear) and a sampling period. Out: [`Traced`] — τ(t), q, q', q'' at every controller tick
-//! (the last sample exactly at t_f), joint torques and power from RNEA and the motor model
-//! ([`crate::trajectory::export::evaluate`], not the DP's coefficient tables), the energy of
-//! those samples by the trapezoidal rule, and its relative difference to the DP's own E*(t_f).
+//! In: an [`OperationScaling`], a duration t_f in `[T0, stretch·T0]`, a strategy (the method's
+//! dynamic scaling, or linear) and a sampling period; or a Clarabel solution
+//! ([`solution`]). Out: [`Traced`] — τ(t), q, q', q'' at every controller tick (the last
+//! sample exactly at t_f), joint torques and power from RNEA and the motor model
+//! ([`super::timing::resample`], not the methods' coefficient tables), the energy of those
+//! samples by the trapezoidal rule, and its relative difference to the energy the method
+//! predicts.
 
 use super::dp::{self, NuProfile};
-use super::{OperationScaling, ScalingError};
-use crate::model::EnergyMethod;
-use crate::trajectory::export::{self, Sampled, Table};
+use super::exact::ExactSolution;
+use super::timing::{self, Timing};
+use super::{Method, OperationScaling, ScalingError};
+use crate::trajectory::export::Table;
 
 /// How the reference is stretched to the new duration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Strategy {
-    /// Energy-optimal τ(t) from the DP.
+    /// Energy-optimal τ(t) from the operation's method (the DP or the exact method).
     Dynamic,
     /// τ = t · T0 / t_f.
     Linear,
+    /// The exact optimum of one duration from the conic solver ([`solution`]).
+    Clarabel,
 }
 
 /// A traced trajectory and its independent energy check.
@@ -31,44 +36,36 @@ pub struct Traced {
     /// The duration of the traced trajectory, s (equals `requested` up to rounding; a motion
     /// that ends early holds still at its end pose for the rest).
     pub duration: f64,
-    /// The DP's ν profile (dynamic strategy only).
+    /// The method's ν profile (dynamic strategy only).
     pub profile: Option<NuProfile>,
     /// τ at every sample, s.
     pub tau: Vec<f64>,
     /// Samples, torques and power (through RNEA and eq. 7).
     pub table: Table,
-    /// Energy the DP predicts (E*(t_f) or the linear baseline), J.
-    pub dp_energy: f64,
+    /// Energy the method predicts (E*(t_f), the linear baseline, or the conic optimum), J.
+    pub predicted: f64,
     /// Energy of the resampled trajectory under the cell's regeneration model, J.
     pub energy: f64,
-    /// `(energy − dp_energy) / dp_energy`.
+    /// `(energy − predicted) / predicted`.
     pub rel_diff: f64,
 }
 
-/// Times `0, p, 2p, …` below `duration`, then `duration` itself.
-pub(crate) fn ticks(duration: f64, period: f64) -> Vec<f64> {
-    let period = if period.is_finite() && period > 0.0 {
-        period
-    } else {
-        duration
-    };
-    let n = (duration / period - 1e-9).ceil().max(1.0) as usize;
-    let mut t: Vec<f64> = (0..n).map(|k| k as f64 * period).collect();
-    t.push(duration);
-    t
+/// The error for a duration outside `[T0, stretch·T0]` (or below T0 only, for linear scaling).
+fn out_of_range(s: &OperationScaling, duration: f64) -> ScalingError {
+    dp::DpError::OutOfRange {
+        duration,
+        min: s.t0(),
+        max: s.max_duration(),
+    }
+    .into()
 }
 
 /// The exact method's motion at `duration` as a profile, and the energy of the trajectory of
 /// that duration (the motion, then holding still at the end pose for what it leaves).
 fn exact_profile(s: &OperationScaling, duration: f64) -> Result<(NuProfile, f64), ScalingError> {
-    let (t0, max) = (s.dp.t0, s.dp.t0 * s.dp.grid.stretch);
+    let (t0, max) = (s.t0(), s.max_duration());
     if !(duration.is_finite() && duration >= t0 * (1.0 - 1e-9) && duration <= max * (1.0 + 1e-9)) {
-        return Err(dp::DpError::OutOfRange {
-            duration,
-            min: t0,
-            max,
-        }
-        .into());
+        return Err(out_of_range(s, duration));
     }
     let (m, p) = s.exact_motion(duration)?;
     let timing = p.timing(&m);
@@ -88,93 +85,106 @@ fn exact_profile(s: &OperationScaling, duration: f64) -> Result<(NuProfile, f64)
     Ok((profile, energy))
 }
 
-/// The trajectory of `s` at `duration` with `strategy`, sampled every `period` seconds.
+/// The profile of `strategy` at `duration` and the energy predicted for a trajectory of that
+/// duration.
+fn profile(
+    s: &OperationScaling,
+    duration: f64,
+    strategy: Strategy,
+) -> Result<(NuProfile, f64), ScalingError> {
+    match (strategy, &s.method) {
+        (Strategy::Dynamic, Method::Exact(_)) => exact_profile(s, duration),
+        (Strategy::Dynamic, Method::Dp(runs)) => {
+            // The motion the energy function stands for (it may end early and hold), from the
+            // run the function takes its value from there.
+            let hold = s.holding_powers().1;
+            let (motion, run, data) = runs.trace_run(duration, hold);
+            let p = dp::best_profile(run, &data, motion)?;
+            let e = p.dp_energy + hold * (duration - p.duration).max(0.0);
+            Ok((p, e))
+        }
+        (Strategy::Linear | Strategy::Clarabel, _) => {
+            if !(duration.is_finite() && duration >= s.t0() * (1.0 - 1e-9)) {
+                return Err(out_of_range(s, duration));
+            }
+            let p = s.linear().profile(duration);
+            let e = p.dp_energy;
+            Ok((p, e))
+        }
+    }
+}
+
+/// The trajectory of `s` at `duration` with `strategy`, sampled every `period` seconds
+/// (`Strategy::Clarabel` is traced by [`solution`]; here it stands for linear scaling).
 pub fn trace(
     s: &OperationScaling,
     duration: f64,
     strategy: Strategy,
     period: f64,
 ) -> Result<Traced, ScalingError> {
-    let m = &s.dp;
-    let (profile, dp_energy) = match strategy {
-        Strategy::Dynamic if s.method() == EnergyMethod::Exact => exact_profile(s, duration)?,
-        Strategy::Dynamic => {
-            // The motion the energy function stands for (it may end early and hold), from the
-            // run the function takes its value from there.
-            let (motion, run, data, hold) = s.trace_run(duration);
-            let p = dp::best_profile(run, &data, motion)?;
-            let e = p.dp_energy + hold * (duration - p.duration).max(0.0);
-            (p, e)
-        }
-        Strategy::Linear => {
-            let max = m.t0 * m.grid.stretch;
-            if !(duration.is_finite() && duration >= m.t0 * (1.0 - 1e-9)) {
-                return Err(dp::DpError::OutOfRange {
-                    duration,
-                    min: m.t0,
-                    max,
-                }
-                .into());
-            }
-            let p = m.linear_profile(duration);
-            let e = p.dp_energy;
-            (p, e)
-        }
-    };
+    let (profile, predicted) = profile(s, duration, strategy)?;
     let timing = profile.timing();
-    let dof = s.robot.dof();
     // A motion that ends early holds still at its end pose up to the requested duration (or
     // waits at its start pose first, `profile.wait`).
     let total = match strategy {
         Strategy::Dynamic => duration.max(profile.wait + profile.duration),
-        Strategy::Linear => profile.duration,
+        Strategy::Linear | Strategy::Clarabel => profile.duration,
     };
-    let times = ticks(total, period);
-    let mut motion = Sampled::default();
-    let mut taus = Vec::with_capacity(times.len());
-    let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
-    for &t in &times {
-        let (tau, nu, u) = if t < profile.wait {
+    let t0 = s.reference.t0;
+    let (wait, motion) = (profile.wait, profile.duration);
+    let times = timing::ticks(total, period);
+    let r = timing::resample(&s.robot, &s.reference, s.regen(), &times, |t| {
+        if t < wait {
             (0.0, 0.0, 0.0)
-        } else if t - profile.wait < profile.duration {
-            timing.at(t - profile.wait)
+        } else if t - wait < motion {
+            timing.at(t - wait)
         } else {
-            (s.reference.t0, 0.0, 0.0)
-        };
-        let tau = tau.clamp(0.0, s.reference.t0);
-        s.reference.eval(tau, &mut q, &mut dq0, &mut ddq0);
-        // eq. (3)–(4)
-        let qd: Vec<f64> = dq0.iter().map(|d| d * nu).collect();
-        let qdd: Vec<f64> = dq0
-            .iter()
-            .zip(&ddq0)
-            .map(|(d, dd)| d * u + dd * nu * nu)
-            .collect();
-        motion.t.push(t);
-        motion.q.push(q.clone());
-        motion.qd.push(qd);
-        motion.qdd.push(qdd);
-        taus.push(tau);
-    }
-    let table = export::evaluate(&s.robot, motion, m.regen);
-    let energy = table.energy.get(m.regen);
-    let rel_diff = if dp_energy.abs() > 0.0 {
-        (energy - dp_energy) / dp_energy.abs()
-    } else {
-        0.0
-    };
+            (t0, 0.0, 0.0)
+        }
+    });
+    let energy = r.table.energy.get(s.regen());
     Ok(Traced {
         strategy,
         requested: duration,
         duration: total,
         profile: match strategy {
-            Strategy::Dynamic => Some(profile.clone()),
-            Strategy::Linear => None,
+            Strategy::Dynamic => Some(profile),
+            Strategy::Linear | Strategy::Clarabel => None,
         },
-        tau: taus,
-        table,
-        dp_energy,
+        tau: r.tau,
+        table: r.table,
+        predicted,
         energy,
-        rel_diff,
+        rel_diff: timing::rel_diff(energy, predicted),
     })
+}
+
+/// The trajectory of Clarabel's solution `sol` of duration t_f, sampled every `period`
+/// seconds, the last sample at t_f: the motion, then rest at the end pose when the motion is
+/// shorter than t_f.
+pub fn solution(s: &OperationScaling, sol: &ExactSolution, period: f64) -> Traced {
+    let t0 = s.reference.t0;
+    let timing: &Timing = &sol.timing;
+    let times = timing::ticks(sol.limit, period);
+    let r = timing::resample(&s.robot, &s.reference, s.regen(), &times, |t| {
+        if t > 0.0 && t < sol.motion_duration {
+            timing.at(t)
+        } else if t <= 0.0 {
+            (0.0, 0.0, 0.0)
+        } else {
+            (t0, 0.0, 0.0)
+        }
+    });
+    let energy = r.table.energy.get(s.regen());
+    Traced {
+        strategy: Strategy::Clarabel,
+        requested: sol.limit,
+        duration: sol.limit,
+        profile: None,
+        tau: r.tau,
+        table: r.table,
+        predicted: sol.energy,
+        energy,
+        rel_diff: timing::rel_diff(energy, sol.energy),
+    }
 }

@@ -29,7 +29,8 @@
 //! there are at most `2·dof` arcs per target row against ~N_ν ordinary sources, so they add a
 //! few percent to the forward pass.
 
-use super::{DpModel, GL4, Regeneration, power_at};
+use super::{DpModel, Regeneration, power_at};
+use crate::scaling::quad::GL4;
 
 /// Sub-steps of constant u per arc transition.
 pub const SUBSTEPS: usize = 16;

@@ -881,9 +881,10 @@ impl<'m> Barrier<'m> {
 
 /// The node polynomials of `m` (see [`Barrier::poly`]).
 fn node_polys(m: &ExactModel) -> Vec<NodePoly> {
-    let joint = |(r, dr): (&super::JointRow, &super::JointDrive)| {
-        NodePoly::joint(r.a, r.b, r.c, r.d, dr.copper, dr.emf * r.dq)
-    };
+    let joint = |(r, dr): (
+        &crate::scaling::projected::JointRow,
+        &crate::scaling::projected::JointDrive,
+    )| { NodePoly::joint(r.a, r.b, r.c, r.d, dr.copper, dr.emf * r.dq) };
     let nodes = m.node_rows.chunks(m.dof);
     match m.regen {
         Regeneration::None => nodes

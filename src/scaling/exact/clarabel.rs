@@ -1,23 +1,16 @@
-//! The exact optimum of one motion's time scaling at one duration, as a second-order cone
-//! program solved by Clarabel — the independent check of the DP, and the source of exact
-//! values and slopes (`design.md`, "the convex view"; Verscheure et al., IEEE TAC 2009).
+//! The exact problem of [`ExactModel`] at one duration, as a second-order cone program solved
+//! by Clarabel: the independent check of the barrier method and the DP, with a certified lower
+//! bound and the duration row's multiplier dE/dt_f.
 //!
-//! In: an [`OperationScaling`] (robot, reference q0(τ), regeneration model) and a duration
-//! limit t_f. Out: [`ExactSolution`] — the least energy of any trajectory along the path with
-//! duration at most t_f, a certified lower bound, the duration row's multiplier dE/dt_f, and the
-//! optimal profile ν(τ) as an exportable [`Timing`].
+//! In: an [`ExactModel`] and a duration limit t_f. Out: [`ExactSolution`] — the least energy
+//! of any trajectory along the path with duration at most t_f, a certified lower bound, dE/dt_f
+//! and the optimal profile ν(τ) as an exportable [`Timing`].
 //!
-//! Formulation (path coordinate τ ∈ [0, T0], ν = dτ/dt, β = ν², u = d²τ/dt² = dβ/dτ / 2):
-//! - A τ grid that contains every breakpoint of the reference ([`crate::trajectory::Reference::breakpoints`]),
-//!   the DP's step boundaries kT0/N_τ (so every DP profile is a point of this problem), and
-//!   `segments` uniform points less those within half a spacing of one of the others (so no
-//!   segment is longer than 2·T0/`segments`). β is a variable at each grid point and linear in τ in
-//!   between (u constant per segment, as in the DP), so the segment time is exactly
-//!   `h_i = 2Δτ_i/(√β_i + √β_i+1)` (eq. 13): `θ_i (r_i + r_i+1) ≥ 2Δτ_i`, `r_i² ≤ β_i`, two
-//!   rotated cones, and `Σ θ_i ≤ t_f`.
-//! - Energy `∫ P/ν dτ`, by Gauss–Legendre in τ on each segment (the coefficients are smooth
-//!   inside one). With `T_j = L_j(β, u) + c_j ν` (L affine: rigid body, rotor inertia, gravity,
-//!   Coulomb; c = viscous, eq. 5) and `P_j = k_j T_j² + e_j T_j q0'_j ν` (eq. 7):
+//! Formulation (see [`super::model`] for the grid and the quadrature):
+//! - Segment times `h_i = 2Δτ_i/(√β_i + √β_i+1)` (eq. 13) as two rotated cones,
+//!   `θ_i (r_i + r_i+1) ≥ 2Δτ_i`, `r_i² ≤ β_i`, and `Σ θ_i ≤ t_f`.
+//! - With `T_j = L_j(β, u) + c_j ν` (L affine: rigid body, rotor inertia, gravity, Coulomb;
+//!   c = viscous, eq. 5) and `P_j = k_j T_j² + e_j T_j q0'_j ν` (eq. 7):
 //!   `P_j/ν = k_j L_j²/ν + (2k_j c_j + e_j q0'_j) L_j + (k_j c_j² + e_j c_j q0'_j) ν`:
 //!   convex (`L²/ρ` with `ρ² ≤ β`), affine, and concave with a non-negative weight.
 //!   `full` sums them, `bus` takes `max(Σ_j, 0)` and `none` `Σ_j max(·, 0)` per node, by
@@ -27,9 +20,9 @@
 //!   energy settles. The lower model uses one ν per node in both the copper and the viscous
 //!   term, with `β/√β_max ≤ ν ≤ √β` (secant below, cone above; convex, and every true profile
 //!   is in it); its dual objective is the certified lower bound.
-//! - Limits at both ends of every segment with that segment's u, as in TOPP-RA and the DP:
-//!   `β ≤ 1` (ν ≤ 1), velocity (`β ≤ (v/q0')²`), acceleration and torque (affine; a viscous ν
-//!   in a torque row takes the tangent or the secant, whichever keeps the model on its side).
+//! - Acceleration and torque rows at both ends of every segment with its u, added lazily (a
+//!   viscous ν in a torque row takes the tangent or the secant, whichever keeps the model on
+//!   its side).
 //!
 //! Where slowing down costs more than holding still, `≤ t_f` is slack: the motion ends at
 //! `T* < t_f` and the multiplier is 0. The reported energy at t_f is then the motion's energy
@@ -41,130 +34,16 @@
 //! problem is assembled by hand into its `Ax + s = b, s ∈ K` form because no modelling crate
 //! for Rust writes rotated cones into Clarabel.
 
-pub mod barrier;
-
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
     SupportedConeT::{NonnegativeConeT, SecondOrderConeT},
 };
 
-use super::projected::{JointBounds, JointDrive, JointRow, widened};
-use super::{OperationScaling, RowScratch, joint_drives, project_rows};
+use super::super::projected::JointRow;
+use super::super::timing::Timing;
+use super::{ExactError, ExactModel, ExactOptions};
 use crate::model::Regeneration;
-
-/// Grid and iteration settings of the exact solver.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExactOptions {
-    /// Uniform points added to the breakpoints and DP step boundaries (those within half a
-    /// spacing of one of them are left out).
-    pub segments: usize,
-    /// Gauss–Legendre nodes per segment (1..=4).
-    pub nodes: usize,
-    /// Most majorise–minimise solves with viscous friction.
-    pub max_iterations: usize,
-    /// Relative change of the energy at which the iteration stops.
-    pub tolerance: f64,
-}
-
-impl Default for ExactOptions {
-    fn default() -> Self {
-        ExactOptions {
-            segments: 200,
-            nodes: 2,
-            max_iterations: 8,
-            tolerance: 1e-6,
-        }
-    }
-}
-
-/// Why the exact problem could not be solved.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ExactError {
-    /// No trajectory within the limits reaches the end in t_f.
-    Infeasible {
-        /// The duration limit, s.
-        duration: f64,
-    },
-    /// The conic solver stopped without a solution.
-    Solver {
-        /// Clarabel's status.
-        status: String,
-    },
-    /// Option values out of range.
-    BadOptions(&'static str),
-}
-
-impl std::fmt::Display for ExactError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ExactError::Infeasible { duration } => write!(
-                f,
-                "no trajectory within the limits follows the path in {duration:.4} s"
-            ),
-            ExactError::Solver { status } => {
-                write!(f, "the conic solver stopped without a solution ({status})")
-            }
-            ExactError::BadOptions(what) => write!(f, "invalid exact-solver options: {what}"),
-        }
-    }
-}
-
-impl std::error::Error for ExactError {}
-
-/// What the exact model needs to know about a path besides its rows.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExactPath {
-    /// T0, s.
-    pub t0: f64,
-    /// τ values where the rows are not smooth ([`crate::trajectory::Reference::breakpoints`]).
-    pub breakpoints: Vec<f64>,
-    /// The DP's number of τ steps (their boundaries join the grid).
-    pub n_tau: usize,
-    /// Motor constants per joint.
-    pub drives: Vec<JointDrive>,
-    /// Limits per joint.
-    pub bounds: Vec<JointBounds>,
-    /// Holding power at the start and end poses, W.
-    pub hold: (f64, f64),
-    /// Regeneration model.
-    pub regen: Regeneration,
-}
-
-/// A Gauss–Legendre node of a segment.
-#[derive(Debug, Clone, Copy)]
-struct QuadNode {
-    /// Segment index.
-    seg: usize,
-    /// Position in the segment, fraction of Δτ.
-    x: f64,
-    /// Weight times Δτ, s.
-    w: f64,
-}
-
-/// The read-only exact model of one operation: grid, coefficient rows, limits.
-#[derive(Debug, Clone)]
-pub struct ExactModel {
-    /// Regeneration model.
-    pub regen: Regeneration,
-    /// T0, s.
-    pub t0: f64,
-    /// The τ grid, s, increasing from 0 to T0.
-    pub tau: Vec<f64>,
-    dof: usize,
-    nodes: Vec<QuadNode>,
-    /// Rows at every node (`nodes.len() · dof`).
-    node_rows: Vec<JointRow>,
-    /// Rows at both ends of every segment, one-sided (`2 · segments · dof`).
-    end_rows: Vec<JointRow>,
-    /// Upper bound of β at every grid point (ν ≤ 1 and velocity limits).
-    ub: Vec<f64>,
-    drives: Vec<JointDrive>,
-    bounds: Vec<JointBounds>,
-    viscous: bool,
-    /// Holding power at the start and end poses, W.
-    hold: (f64, f64),
-}
 
 /// The optimum at one duration limit.
 #[derive(Debug, Clone, PartialEq)]
@@ -188,288 +67,7 @@ pub struct ExactSolution {
     pub solves: usize,
 }
 
-/// A profile ν(τ) with u constant per segment of a τ grid: `ν` at the grid points, the time
-/// of each point, and u per segment.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Timing {
-    /// τ grid, s.
-    pub tau: Vec<f64>,
-    /// ν at each grid point.
-    pub nu: Vec<f64>,
-    /// Time at each grid point, s.
-    pub t: Vec<f64>,
-    /// u = d²τ/dt² per segment, 1/s.
-    pub u: Vec<f64>,
-}
-
-impl Timing {
-    /// The profile of β values at the grid points (eq. 13 for the times).
-    pub fn from_beta(tau: &[f64], beta: &[f64]) -> Timing {
-        let nu: Vec<f64> = beta.iter().map(|b| b.max(0.0).sqrt()).collect();
-        let mut t = Vec::with_capacity(tau.len());
-        let mut u = Vec::with_capacity(tau.len().saturating_sub(1));
-        t.push(0.0);
-        for i in 0..tau.len().saturating_sub(1) {
-            let d = tau[i + 1] - tau[i];
-            let s = nu[i] + nu[i + 1];
-            let h = if s > 0.0 { 2.0 * d / s } else { f64::INFINITY };
-            t.push(t[i] + h);
-            u.push((beta[i + 1].max(0.0) - beta[i].max(0.0)) / (2.0 * d));
-        }
-        Timing {
-            tau: tau.to_vec(),
-            nu,
-            t,
-            u,
-        }
-    }
-
-    /// Duration, s.
-    pub fn duration(&self) -> f64 {
-        self.t.last().copied().unwrap_or(0.0)
-    }
-
-    /// (τ, ν, u) at time `t` (clamped to the profile).
-    pub fn at(&self, t: f64) -> (f64, f64, f64) {
-        let n = self.u.len();
-        if n == 0 {
-            return (0.0, 0.0, 0.0);
-        }
-        let k = self
-            .t
-            .partition_point(|&x| x <= t)
-            .saturating_sub(1)
-            .min(n - 1);
-        let s = (t - self.t[k]).clamp(0.0, self.t[k + 1] - self.t[k]);
-        let (v0, u) = (self.nu[k], self.u[k]);
-        let tau = (self.tau[k] + v0 * s + 0.5 * u * s * s).clamp(self.tau[k], self.tau[k + 1]);
-        (tau, (v0 + u * s).max(0.0), u)
-    }
-}
-
-/// Gauss–Legendre nodes and weights on [0, 1].
-fn gauss(n: usize) -> (&'static [f64], &'static [f64]) {
-    const X1: [f64; 1] = [0.5];
-    const W1: [f64; 1] = [1.0];
-    const X2: [f64; 2] = [0.211_324_865_405_187_1, 0.788_675_134_594_812_9];
-    const W2: [f64; 2] = [0.5, 0.5];
-    const X3: [f64; 3] = [0.112_701_665_379_258_3, 0.5, 0.887_298_334_620_741_7];
-    const W3: [f64; 3] = [5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0];
-    const X4: [f64; 4] = [
-        0.069_431_844_202_973_71,
-        0.330_009_478_207_571_9,
-        0.669_990_521_792_428_1,
-        0.930_568_155_797_026_3,
-    ];
-    const W4: [f64; 4] = [
-        0.173_927_422_568_726_93,
-        0.326_072_577_431_273_07,
-        0.326_072_577_431_273_07,
-        0.173_927_422_568_726_93,
-    ];
-    match n {
-        1 => (&X1, &W1),
-        2 => (&X2, &W2),
-        3 => (&X3, &W3),
-        _ => (&X4, &W4),
-    }
-}
-
-/// The τ grid: 0, T0, the breakpoints, the DP step boundaries and the `segments` uniform
-/// points. Points closer than 2e-4·T0 are merged (a sliver that thin changes no integral
-/// measurably and would make the problem ill-conditioned: u of a segment is Δβ/(2Δτ)); a DP
-/// boundary within a fiftieth of a DP step of a kept point is dropped, and so is a uniform
-/// point within half the uniform spacing of one: it would only cut a segment that is already
-/// short, and 360 → 250 segments takes a quarter off the case study's time
-/// (`docs/scaling.md`). Every τ is within half a spacing of a uniform point, and that point
-/// within half a spacing of a grid point, so no segment is longer than two spacings.
-fn grid(t0: f64, breakpoints: &[f64], n_tau: usize, segments: usize) -> Vec<f64> {
-    let merge = |v: &mut Vec<f64>, tol: f64| {
-        v.sort_by(f64::total_cmp);
-        let mut out: Vec<f64> = Vec::with_capacity(v.len());
-        for &x in v.iter() {
-            if out.last().is_none_or(|&l| x - l > tol) {
-                out.push(x);
-            }
-        }
-        // The path's end stays exact.
-        if let Some(l) = out.last_mut() {
-            *l = l.max(t0);
-        }
-        *v = out;
-    };
-    let near = |v: &[f64], x: f64, tol: f64| {
-        let i = v.partition_point(|&y| y < x);
-        (i < v.len() && (v[i] - x).abs() <= tol) || (i > 0 && (x - v[i - 1]).abs() <= tol)
-    };
-    let mut keep: Vec<f64> = vec![0.0];
-    keep.extend(
-        breakpoints
-            .iter()
-            .copied()
-            .filter(|&x| x > 2e-4 * t0 && x < t0 * (1.0 - 2e-4)),
-    );
-    keep.push(t0);
-    merge(&mut keep, 2e-4 * t0);
-    let step = t0 / n_tau.max(1) as f64;
-    let dp: Vec<f64> = (1..n_tau)
-        .map(|k| k as f64 * step)
-        .filter(|&x| !near(&keep, x, 0.02 * step))
-        .collect();
-    keep.extend(dp);
-    keep.sort_by(f64::total_cmp);
-    let spacing = t0 / segments.max(1) as f64;
-    let uniform: Vec<f64> = (1..segments)
-        .map(|k| k as f64 * spacing)
-        .filter(|&x| !near(&keep, x, 0.5 * spacing))
-        .collect();
-    keep.extend(uniform);
-    merge(&mut keep, 1e-9 * t0);
-    keep
-}
-
 impl ExactModel {
-    /// Builds the model of `s`'s operation with `opts`.
-    pub fn new(s: &OperationScaling, opts: &ExactOptions) -> Result<ExactModel, ExactError> {
-        let mut w = RowScratch::new(&s.robot);
-        let path = ExactPath {
-            t0: s.reference.t0,
-            breakpoints: s.reference.breakpoints(),
-            n_tau: s.dp.grid.n_tau,
-            drives: joint_drives(&s.robot),
-            bounds: s.robot.joint_bounds(),
-            hold: s.holding_powers(),
-            regen: s.dp.regen,
-        };
-        Self::from_fn(path, opts, |tau, rows| {
-            project_rows(&s.robot, &s.reference, tau, &mut w, rows)
-        })
-    }
-
-    /// Builds the model of any path: `row(tau, rows)` fills the rows of eq. (5) at `tau`, as
-    /// for [`super::projected::PathSamples::from_fn`]; synthetic joints in tests use it.
-    pub fn from_fn(
-        path: ExactPath,
-        opts: &ExactOptions,
-        mut row: impl FnMut(f64, &mut [JointRow]),
-    ) -> Result<ExactModel, ExactError> {
-        if !(1..=4).contains(&opts.nodes) {
-            return Err(ExactError::BadOptions("nodes per segment must be 1..=4"));
-        }
-        if !(1..=20_000).contains(&opts.segments) {
-            return Err(ExactError::BadOptions("segments must be 1..=20000"));
-        }
-        let dof = path.drives.len();
-        if !(path.t0.is_finite() && path.t0 > 0.0) || dof == 0 || path.bounds.len() != dof {
-            return Err(ExactError::BadOptions(
-                "the path needs T0 > 0 and one drive and limit set per joint",
-            ));
-        }
-        let t0 = path.t0;
-        let tau = grid(t0, &path.breakpoints, path.n_tau.max(1), opts.segments);
-        let mut rows = vec![JointRow::default(); dof];
-        let (gx, gw) = gauss(opts.nodes);
-        let n_seg = tau.len() - 1;
-        let mut nodes = Vec::with_capacity(n_seg * gx.len());
-        let mut node_rows = Vec::with_capacity(n_seg * gx.len() * dof);
-        let mut end_rows = Vec::with_capacity(2 * n_seg * dof);
-        for i in 0..n_seg {
-            let (a, b) = (tau[i], tau[i + 1]);
-            let d = b - a;
-            for (&x, &wq) in gx.iter().zip(gw) {
-                nodes.push(QuadNode {
-                    seg: i,
-                    x,
-                    w: wq * d,
-                });
-                row(a + x * d, &mut rows);
-                node_rows.extend_from_slice(&rows);
-            }
-            // One-sided rows at the segment's ends: inside the segment by 1e-9 of it (the path's
-            // own ends exactly).
-            let first = if i == 0 { a } else { a + 1e-9 * d };
-            let last = if i + 1 == n_seg { b } else { b - 1e-9 * d };
-            for at in [first, last] {
-                row(at, &mut rows);
-                end_rows.extend_from_slice(&rows);
-            }
-        }
-        let finite = |r: &JointRow| {
-            [r.a, r.b, r.c, r.d, r.dq, r.ddq]
-                .iter()
-                .all(|v| v.is_finite())
-        };
-        if !node_rows.iter().chain(&end_rows).all(finite) {
-            return Err(ExactError::BadOptions(
-                "the path-projected dynamics are not finite",
-            ));
-        }
-        // Limits widened to what the reference uses (as the DP does: it must stay feasible).
-        let bounds = widened(path.bounds, &end_rows);
-        let mut ub = vec![1.0f64; tau.len()];
-        for i in 0..n_seg {
-            for (side, p) in [(0, i), (1, i + 1)] {
-                let r = &end_rows[(2 * i + side) * dof..(2 * i + side + 1) * dof];
-                for (row, bd) in r.iter().zip(&bounds) {
-                    if row.dq != 0.0 && bd.velocity.is_finite() {
-                        ub[p] = ub[p].min((bd.velocity / row.dq).powi(2));
-                    }
-                }
-            }
-        }
-        let viscous = node_rows.iter().chain(&end_rows).any(|r| r.c != 0.0);
-        Ok(ExactModel {
-            regen: path.regen,
-            t0,
-            tau,
-            dof,
-            nodes,
-            node_rows,
-            end_rows,
-            ub,
-            drives: path.drives,
-            bounds,
-            viscous,
-            hold: path.hold,
-        })
-    }
-
-    /// Number of segments.
-    pub fn segments(&self) -> usize {
-        self.tau.len() - 1
-    }
-
-    /// Energy of the profile `beta` (one value per grid point) by the model's quadrature with
-    /// the exact √β, J; `INFINITY` if some node has β ≤ 0.
-    pub fn energy_of(&self, beta: &[f64]) -> f64 {
-        let mut e = 0.0;
-        for (q, node) in self.nodes.iter().enumerate() {
-            let i = node.seg;
-            let d = self.tau[i + 1] - self.tau[i];
-            let (b0, b1) = (beta[i].max(0.0), beta[i + 1].max(0.0));
-            let bq = (1.0 - node.x) * b0 + node.x * b1;
-            if bq <= 0.0 {
-                return f64::INFINITY;
-            }
-            let (nu, u) = (bq.sqrt(), (b1 - b0) / (2.0 * d));
-            let rows = &self.node_rows[q * self.dof..(q + 1) * self.dof];
-            let (mut sum, mut pos) = (0.0, 0.0);
-            for (r, dr) in rows.iter().zip(&self.drives) {
-                let t = r.a * u + r.b * bq + r.c * nu + r.d; // eq. (5)
-                let p = dr.copper * t * t + dr.emf * t * r.dq * nu; // eq. (7)
-                sum += p;
-                pos += p.max(0.0);
-            }
-            let p = match self.regen {
-                Regeneration::Full => sum,
-                Regeneration::Bus => sum.max(0.0),
-                Regeneration::None => pos,
-            };
-            e += node.w * p / nu;
-        }
-        e
-    }
-
     /// The optimum at duration limit `limit`.
     ///
     /// The acceleration and torque rows enter lazily: a solve with the rows found so far, then
@@ -953,102 +551,6 @@ impl ExactModel {
             other => Err(ExactError::Solver {
                 status: format!("{other:?}"),
             }),
-        }
-    }
-}
-
-/// The exact optimum's trajectory of duration t_f at the controller rate, with its energy
-/// recomputed independently (RNEA and the motor model on the samples, trapezoidal rule).
-#[derive(Debug, Clone)]
-pub struct ExactTrace {
-    /// Samples, torques and power.
-    pub table: crate::trajectory::export::Table,
-    /// Energy the exact solver reports at t_f, J.
-    pub predicted: f64,
-    /// Energy recomputed from the samples under the cell's regeneration model, J.
-    pub energy: f64,
-    /// `(energy − predicted) / predicted`.
-    pub rel_diff: f64,
-}
-
-/// Samples `sol`'s trajectory every `period` seconds, the last sample at t_f: the motion, then
-/// rest at the end pose when the motion is shorter than t_f.
-pub fn trace(s: &OperationScaling, sol: &ExactSolution, period: f64) -> ExactTrace {
-    use crate::trajectory::export::{self, Sampled};
-    let dof = s.robot.dof();
-    let total = sol.limit;
-    let times = super::trace::ticks(total, period);
-    let mut motion = Sampled::default();
-    let (mut q, mut dq0, mut ddq0) = (vec![0.0; dof], vec![0.0; dof], vec![0.0; dof]);
-    for &t in &times {
-        let moving = t > 0.0 && t < sol.motion_duration;
-        let (tau, nu, u) = if moving {
-            sol.timing.at(t)
-        } else if t <= 0.0 {
-            (0.0, 0.0, 0.0)
-        } else {
-            (s.reference.t0, 0.0, 0.0)
-        };
-        s.reference.eval(tau, &mut q, &mut dq0, &mut ddq0);
-        // eq. (3)–(4)
-        motion.t.push(t);
-        motion.q.push(q.clone());
-        motion.qd.push(dq0.iter().map(|d| d * nu).collect());
-        motion.qdd.push(
-            dq0.iter()
-                .zip(&ddq0)
-                .map(|(d, dd)| d * u + dd * nu * nu)
-                .collect(),
-        );
-    }
-    let table = export::evaluate(&s.robot, motion, s.dp.regen);
-    let energy = table.energy.get(s.dp.regen);
-    let predicted = sol.energy;
-    ExactTrace {
-        table,
-        predicted,
-        energy,
-        rel_diff: if predicted.abs() > 0.0 {
-            (energy - predicted) / predicted.abs()
-        } else {
-            0.0
-        },
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::grid;
-    use proptest::prelude::*;
-
-    proptest! {
-        /// The grid keeps 0, T0, every breakpoint and DP boundary (up to the merging
-        /// tolerances), is strictly increasing, and has no segment longer than two uniform
-        /// spacings.
-        #[test]
-        fn grid_keeps_its_points_and_bounds_its_gaps(
-            t0 in 0.1f64..10.0,
-            frac in prop::collection::vec(0.0f64..1.0, 0..300),
-            n_tau in 1usize..80,
-            segments in 1usize..400,
-        ) {
-            let bp: Vec<f64> = frac.iter().map(|f| f * t0).collect();
-            let g = grid(t0, &bp, n_tau, segments);
-            prop_assert_eq!(g[0], 0.0);
-            prop_assert_eq!(g.last().copied(), Some(t0));
-            let spacing = t0 / segments as f64;
-            for w in g.windows(2) {
-                prop_assert!(w[1] > w[0]);
-                prop_assert!(w[1] - w[0] <= 2.0 * spacing * (1.0 + 1e-12), "gap {} > 2·{spacing}", w[1] - w[0]);
-            }
-            let near = |x: f64, tol: f64| g.iter().any(|&y| (y - x).abs() <= tol);
-            for &x in &bp {
-                prop_assert!(near(x, 4e-4 * t0 + 1e-12), "breakpoint {x} lost");
-            }
-            for k in 1..n_tau {
-                let x = k as f64 * t0 / n_tau as f64;
-                prop_assert!(near(x, 0.02 * t0 / n_tau as f64 + 4e-4 * t0), "DP boundary {x} lost");
-            }
         }
     }
 }
