@@ -815,22 +815,32 @@ impl<'m> Barrier<'m> {
         hold: f64,
         top: f64,
     ) -> Result<(), ExactError> {
+        let mut prev_frac = 0.0;
         for frac in CREEP_SLOPES {
             let Some(last) = pts.last() else {
                 break;
             };
-            let lambda = -frac * hold;
-            let from = self.start_from(last, lambda);
-            let stalls = self.stalls;
-            let p = self.point_at(&from, lambda)?;
             // A centring that stalled (the objective is not convex here) gives a profile whose
-            // slope is not −λ: the curve holds from the last point instead.
-            if self.stalls > stalls {
-                break;
+            // slope is not −λ: retried once at the slope halfway from the last point's, and
+            // only then the end of the sweep (the curve holds from the last point).
+            let mut p = None;
+            for f in [frac, 0.5 * (frac + prev_frac)] {
+                let lambda = -f * hold;
+                let from = self.start_from(last, lambda);
+                let stalls = self.stalls;
+                let q = self.point_at(&from, lambda)?;
+                if self.stalls == stalls {
+                    p = Some(q);
+                    break;
+                }
             }
+            let Some(p) = p else {
+                break;
+            };
+            prev_frac = frac;
             // Past stretch·T0 (the function then holds from the last point: regula falsi up to
-            // stretch·T0 costs more than the whole sweep where the duration runs away) or not
-            // longer.
+            // stretch·T0 costs more than the whole sweep where the duration runs away; on the
+            // four-robot cell 7 s → 70 s) or not longer.
             // A profile that all but stops somewhere dwells there, which the model's two-point
             // quadrature of 1/√β does not resolve (+0.5 % against RNEA at β = 1e-12, −0.16 % at
             // 2e-3): such motions are left to waiting at the start or holding at the end.
