@@ -297,8 +297,9 @@ fn t0_converges_with_the_grid() {
     // 1.96342, 1.95831, 1.95555 s on 51..801 points; differences shrink by 2^0.67, 2^0.84,
     // 2^0.89 per doubling, i.e. first-order convergence from above (every grid's answer is
     // feasible, so it is an upper bound). Asserted: mean rate >= 0.7 and the finest two grids
-    // agree to 0.5 %.
-    let t: Vec<f64> = [50, 100, 200, 400, 800]
+    // agree to 0.5 %. The grids start at 200: a path gets at least 40 points per spline
+    // segment (`trajectory::topp_grid`), so coarser ones would not be coarser.
+    let t: Vec<f64> = [200, 400, 800, 1600, 3200]
         .iter()
         .map(|&n| solve(puma(3.0, 8.0, Some(0.5)), puma_path(), n + 1).0.t0)
         .collect();
@@ -674,4 +675,48 @@ mod random_paths {
             }
         }
     }
+}
+
+/// The 20-waypoint zigzag of `tests/cells/zigzag-20.cell` (joint values, rad).
+fn zigzag(n: usize) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|i| {
+            let x = i as f64 / (n - 1) as f64;
+            let z = if i % 2 == 1 { 1.0 } else { -1.0 };
+            [
+                -40.0 + 80.0 * x,
+                70.0 + 8.0 * z,
+                -160.0 - 10.0 * z,
+                5.0 * z,
+                30.0 + 6.0 * z,
+                10.0 * z,
+            ]
+            .iter()
+            .map(|d: &f64| d.to_radians())
+            .collect()
+        })
+        .collect()
+}
+
+/// TOPP-RA's T0 is too long by about its grid spacing, and a path of many waypoints has few
+/// grid points per spline segment: the grid gets at least 40 per segment. On the 20-waypoint
+/// zigzag the default (200, now 760 points) is within 0.6 % of T0 on 8 000 points (1.9 % with
+/// 200 before), and never below it (TOPP-RA's limits hold on whole grid intervals, so a finer
+/// grid only finds a faster motion); paths of up to 6 waypoints keep the cell's 200.
+#[test]
+fn many_waypoints_get_a_grid_fine_enough_for_t0() {
+    assert_eq!(trajectory::topp_grid(6, 200), 200);
+    assert_eq!(trajectory::topp_grid(20, 200), 760);
+    assert_eq!(trajectory::topp_grid(100_000, 200), 1_000_000);
+    let (v, a) = (150f64.to_radians(), 400f64.to_radians());
+    let (default, _) = solve(puma(v, a, None), zigzag(20), 200);
+    let (fine, _) = solve(puma(v, a, None), zigzag(20), 8000);
+    let excess = default.t0 / fine.t0 - 1.0;
+    assert!(
+        (0.0..0.006).contains(&excess),
+        "T0 {} s against {} s on 8 000 points ({:+.2} %)",
+        default.t0,
+        fine.t0,
+        100.0 * excess
+    );
 }

@@ -545,6 +545,20 @@ pub fn parametrize(
     Ok(solver.work.profile(&path.grid))
 }
 
+/// TOPP-RA grid points per spline segment at least ([`topp_grid`]).
+pub const TOPP_POINTS_PER_SEGMENT: usize = 40;
+
+/// The TOPP-RA grid of a path through `waypoints` points: `topp_points`, but at least
+/// [`TOPP_POINTS_PER_SEGMENT`] per spline segment, and at most 1e6. TOPP-RA's duration is
+/// too long by about the grid spacing (its limits hold on whole grid intervals): on a
+/// 20-waypoint zigzag of the Puma 560, T0 was 1.9 % too long with 200 points (0.45 % with
+/// 800, 0.2 % with 1 600, against 8 000), and on a 200-waypoint one 22 % (200 points) and
+/// 0.2 % (8 000 against 16 000), with no warning. Paths of up to 6 waypoints keep the 200.
+pub fn topp_grid(waypoints: usize, topp_points: usize) -> usize {
+    let per_segment = TOPP_POINTS_PER_SEGMENT.saturating_mul(waypoints.saturating_sub(1));
+    topp_points.max(per_segment).clamp(2, 1_000_000)
+}
+
 /// The waypoint path's time-optimal reference (spline, checks, TOPP-RA).
 fn waypoint_reference(
     points: &[Vec<f64>],
@@ -554,7 +568,8 @@ fn waypoint_reference(
     let dof = robot.dof();
     let spline = waypoint_spline(points, dof)?;
     let mut data = dynamics::Data::new(robot);
-    let path = path_samples(&spline, robot, &mut data, topp_points.max(2));
+    let grid = topp_grid(points.len(), topp_points);
+    let path = path_samples(&spline, robot, &mut data, grid);
     let segment = |s: f64| spline.segment(s);
 
     // Position limits at the grid points and the waypoints.
