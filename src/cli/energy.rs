@@ -317,11 +317,13 @@ pub fn run(args: &Args) -> CmdResult {
 /// `--scaling` of `cellc trajectory --duration`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ScalingArg {
-    /// Energy-optimal dynamic time scaling (the DP).
+    /// Energy-optimal dynamic time scaling by the cell's method (`--method`; default: the
+    /// exact method).
     Dynamic,
     /// Uniform stretching of the time-optimal trajectory.
     Linear,
-    /// The exact optimum of the convex formulation (an SOCP; `scaling::exact`).
+    /// The exact optimum of the convex formulation at this one duration (an SOCP solved by
+    /// Clarabel; `scaling::exact::clarabel`).
     Exact,
 }
 
