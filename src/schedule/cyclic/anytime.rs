@@ -867,6 +867,12 @@ impl Search<'_> {
     fn final_solve(&mut self) -> Option<MilpSolution> {
         let keep = self.base_keep();
         let sub = self.problem.restrict(&keep);
+        // HiGHS winds down past its deadline on large models: the time left less its share.
+        let margin = sub.problem.rows.len() as f64 / WIND_DOWN_ROWS;
+        let seconds = self.left() - margin;
+        if self.deadline.is_some() && seconds <= 0.0 {
+            return None;
+        }
         let start: Vec<(ColId, f64)> = self
             .out
             .values
@@ -874,7 +880,7 @@ impl Search<'_> {
             .enumerate()
             .filter_map(|(j, &v)| sub.local.get(j).copied().flatten().map(|l| (l, v)))
             .collect();
-        let o = self.sub_options(self.left(), self.opts.gap);
+        let o = self.sub_options(seconds, self.opts.gap);
         let sol = sub
             .problem
             .solve_limited(&o, &start, Some(self.limits.final_nodes))
@@ -941,6 +947,10 @@ const VIOLATION_TOL: f64 = 1e-7;
 /// writing the results (on the 12-robot cells the last solve's wind-down and the check took
 /// about 1 s).
 const RESERVE: f64 = 0.5;
+
+/// Rows of the final solve's MILP per second of the time limit kept for HiGHS to wind down
+/// after its deadline: on the 8-robot cells (58 000 rows) it ended 2.5 s late.
+const WIND_DOWN_ROWS: f64 = 20_000.0;
 
 /// The least improvement that counts: relative 1e-9 of the incumbent.
 fn improvement(obj: f64) -> f64 {
