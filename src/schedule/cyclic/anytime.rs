@@ -174,6 +174,8 @@ struct Search<'a> {
     energies: Vec<ColId>,
     /// Whether the slacks are held at 0 (every solution is a schedule).
     strict: bool,
+    /// Whether a solve was left out for want of time (the wind-down share of the limit).
+    skipped: std::sync::atomic::AtomicBool,
     /// The current solution (every column of `problem`) and its objective with the penalties.
     cur: Vec<f64>,
     cur_obj: f64,
@@ -214,6 +216,7 @@ pub fn solve(
             .flat_map(|a| a.alts.iter().filter_map(|m| m.energy))
             .collect(),
         strict: false,
+        skipped: std::sync::atomic::AtomicBool::new(false),
         cur: Vec::new(),
         cur_obj: f64::INFINITY,
         out: Anytime {
@@ -682,7 +685,14 @@ impl Search<'_> {
         } else {
             self.problem.restrict(keep)
         };
-        let o = self.sub_options(self.left(), gap);
+        // HiGHS winds down past its deadline on large models: the time left less its share.
+        let seconds = self.left() - sub.problem.rows.len() as f64 / WIND_DOWN_ROWS;
+        if self.deadline.is_some() && seconds <= 0.0 {
+            self.skipped
+                .store(true, std::sync::atomic::Ordering::Relaxed);
+            return (failed(), Vec::new());
+        }
+        let o = self.sub_options(seconds, gap);
         let first: Vec<(ColId, f64)> = start
             .iter()
             .filter_map(|&(c, v)| sub.local.get(c.0).copied().flatten().map(|l| (l, v)))
@@ -871,6 +881,8 @@ impl Search<'_> {
         let margin = sub.problem.rows.len() as f64 / WIND_DOWN_ROWS;
         let seconds = self.left() - margin;
         if self.deadline.is_some() && seconds <= 0.0 {
+            self.skipped
+                .store(true, std::sync::atomic::Ordering::Relaxed);
             return None;
         }
         let start: Vec<(ColId, f64)> = self
@@ -906,7 +918,7 @@ impl Search<'_> {
         }
         let limit = if self.interrupted() {
             Limit::Interrupt
-        } else if self.left() <= 0.0 {
+        } else if self.left() <= 0.0 || self.skipped.load(std::sync::atomic::Ordering::Relaxed) {
             Limit::Time
         } else {
             match last.map(|s| s.status) {
@@ -948,8 +960,9 @@ const VIOLATION_TOL: f64 = 1e-7;
 /// about 1 s).
 const RESERVE: f64 = 0.5;
 
-/// Rows of the final solve's MILP per second of the time limit kept for HiGHS to wind down
-/// after its deadline: on the 8-robot cells (58 000 rows) it ended 2.5 s late.
+/// Rows of a sub-MILP per second of the time limit kept for HiGHS to wind down after its
+/// deadline: on the 8-robot cells (58 000 rows) the final solve ended 2.5 s late, on a
+/// 12-robot cell the MILP with the orders fixed (35 000 rows) 2.4 s.
 const WIND_DOWN_ROWS: f64 = 20_000.0;
 
 /// The least improvement that counts: relative 1e-9 of the incumbent.
