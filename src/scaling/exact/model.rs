@@ -188,18 +188,18 @@ fn grid(t0: f64, breakpoints: &[f64], n_tau: usize, segments: usize) -> Vec<f64>
     );
     keep.push(t0);
     merge(&mut keep, 2e-4 * t0);
-    let step = t0 / n_tau.max(1) as f64;
-    let dp: Vec<f64> = (1..n_tau)
-        .map(|k| k as f64 * step)
-        .filter(|&x| !near(&keep, x, 0.02 * step))
-        .collect();
+    // `n` equal steps over [0, t0], less those within `share` of a step of a point kept.
+    let grid = |keep: &[f64], n: usize, share: f64| -> Vec<f64> {
+        let step = t0 / n.max(1) as f64;
+        (1..n)
+            .map(|k| k as f64 * step)
+            .filter(|&x| !near(keep, x, share * step))
+            .collect()
+    };
+    let dp = grid(&keep, n_tau, 0.02);
     keep.extend(dp);
     keep.sort_by(f64::total_cmp);
-    let spacing = t0 / segments.max(1) as f64;
-    let uniform: Vec<f64> = (1..segments)
-        .map(|k| k as f64 * spacing)
-        .filter(|&x| !near(&keep, x, 0.5 * spacing))
-        .collect();
+    let uniform = grid(&keep, segments, 0.5);
     keep.extend(uniform);
     merge(&mut keep, 1e-9 * t0);
     keep

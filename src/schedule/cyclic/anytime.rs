@@ -712,12 +712,7 @@ impl Search<'_> {
     /// Step 2: robot by robot; every column's value (slacks too), or `None` when out of time.
     fn construct(&mut self, bounds: &[(f64, Vec<f64>)]) -> Option<Vec<f64>> {
         // Every column's value so far: the robots' own optima, replaced stage by stage.
-        let mut x = vec![0.0; self.problem.columns.len()];
-        for (j, o) in self.owner.iter().enumerate() {
-            if let Some(r) = *o {
-                x[j] = bounds[r].1.get(j).copied().unwrap_or(0.0);
-            }
-        }
+        let mut x = self.own_optima(bounds);
         // Robot 0 alone is its own bound's MILP: its optimum stands.
         for r in 1..self.robots {
             if self.interrupted() || self.left() <= 0.0 {

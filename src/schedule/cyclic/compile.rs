@@ -45,6 +45,16 @@ pub struct ActCols<A> {
     pub alts: Vec<A>,
 }
 
+impl ActCols<LocMode> {
+    /// The alternative chosen at column values `x`: the one with the largest selector.
+    pub fn chosen(&self, x: &[f64]) -> Option<&LocMode> {
+        let v = |c: ColId| x.get(c.0).copied().unwrap_or(0.0);
+        self.alts
+            .iter()
+            .max_by(|p, q| v(p.select).total_cmp(&v(q.select)))
+    }
+}
+
 /// The compiled MILP and where its columns are.
 #[derive(Debug, Clone)]
 pub struct CyclicCompiled {
@@ -99,10 +109,7 @@ impl CyclicCompiled {
             .map(|acts| {
                 acts.iter()
                     .map(|a| {
-                        let best = a
-                            .alts
-                            .iter()
-                            .max_by(|p, q| v(p.select).total_cmp(&v(q.select)));
+                        let best = a.chosen(x);
                         StaticChoice {
                             start: v(a.start),
                             duration: v(a.dur),

@@ -25,10 +25,11 @@
 //! on the robots of the negative cycle that decides `λ*`. When no move helps it makes a random
 //! relocation there (a fixed seed: the same result every run).
 //!
-//! Written by hand: one check is a Bellman–Ford pass over a few thousand edges (about a
-//! millisecond on the 8-robot cells), where HiGHS did not find one feasible set of orders in
-//! 120 s on the MILP (`medium_cells` #0); no crate does difference constraints with a relaxation
-//! parameter. A check allocates nothing: its buffers are kept between calls.
+//! Written by hand: one check is a label-correcting pass over a few thousand edges, and the
+//! search makes tens of thousands of them, where HiGHS did not find one feasible set of orders
+//! in 120 s on the MILP (`medium_cells` #0); no crate does difference constraints with a
+//! relaxation parameter. A check allocates nothing (its buffers are kept between calls), nor
+//! does trying a move (it is made in a kept plan).
 
 use crate::milp::{ColId, Keep};
 use crate::model::cyclic::{ActRef, CyclicCell, ModeRef};
@@ -615,11 +616,12 @@ impl<'a> TourSearch<'a> {
             Move::Relocate { p, u, .. } => !(hot(p) || hot(u) || hot(plan.tours[r][u])),
             Move::Locate { i, .. } => !hot(i),
         });
+        let mut next = plan.clone();
         for mv in moves {
             if self.checks >= budget || (self.checks.is_multiple_of(STOP_EVERY) && stop()) {
                 return None;
             }
-            let next = self.apply(plan, mv);
+            self.apply_into(plan, mv, &mut next);
             let f = self.faults_after(plan, faults, mv, &next);
             if f > faults {
                 continue;
@@ -644,6 +646,7 @@ impl<'a> TourSearch<'a> {
         faults: usize,
         (budget, stop): (usize, &dyn Fn() -> bool),
     ) -> Option<Plan> {
+        let mut next = plan.clone();
         for r in 0..self.cell.robots.len() {
             let mut moves = self.moves(plan, r);
             moves.sort_by_key(|m| matches!(m, Move::Relocate { .. }));
@@ -651,7 +654,7 @@ impl<'a> TourSearch<'a> {
                 if self.checks >= budget || stop() {
                     return None;
                 }
-                let next = self.apply(plan, mv);
+                self.apply_into(plan, mv, &mut next);
                 if self.faults_after(plan, faults, mv, &next) < faults {
                     return Some(next);
                 }
@@ -728,10 +731,18 @@ impl<'a> TourSearch<'a> {
         out
     }
 
-    /// `plan` after `mv`; a location change also moves each hand-over partner it makes
-    /// incompatible to the first compatible location.
+    /// `plan` after `mv`.
     fn apply(&self, plan: &Plan, mv: Move) -> Plan {
         let mut next = plan.clone();
+        self.apply_into(plan, mv, &mut next);
+        next
+    }
+
+    /// `next` made `plan` after `mv` (in place: its buffers are reused); a location change
+    /// also moves each hand-over partner it makes incompatible to the first compatible
+    /// location.
+    fn apply_into(&self, plan: &Plan, mv: Move, next: &mut Plan) {
+        next.clone_from(plan);
         match mv {
             Move::Relocate { r, p, len, u } => relocate(&mut next.tours[r], p, len, u),
             Move::Locate { r, i, l } => {
@@ -756,7 +767,6 @@ impl<'a> TourSearch<'a> {
                 }
             }
         }
-        next
     }
 
     /// Every column of the cell's MILP at `plan` when it has no faults and its lags can all be
@@ -892,13 +902,7 @@ pub fn plan_of(cell: &CyclicCell, c: &CyclicCompiled, x: &[f64]) -> Option<Plan>
     let locs = (c.statics.iter())
         .map(|acts| {
             acts.iter()
-                .map(|a| {
-                    let best = a
-                        .alts
-                        .iter()
-                        .max_by(|p, q| v(p.select).total_cmp(&v(q.select)));
-                    best.map_or(0, |b| b.loc)
-                })
+                .map(|a| a.chosen(x).map_or(0, |b| b.loc))
                 .collect()
         })
         .collect();
@@ -930,12 +934,15 @@ fn in_segment(tour: &[usize], p: usize, len: usize, x: usize) -> bool {
 
 /// Moves the segment of `len` activities from `p` to after `u`.
 fn relocate(tour: &mut [usize], p: usize, len: usize, u: usize) {
-    let pred = predecessors(tour);
+    let mut before = p;
+    while tour[before] != p {
+        before = tour[before];
+    }
     let mut q = p;
     for _ in 1..len {
         q = tour[q];
     }
-    let (before, after) = (pred[p], tour[q]);
+    let after = tour[q];
     tour[before] = after;
     let v = tour[u];
     tour[u] = p;
