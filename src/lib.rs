@@ -26,8 +26,6 @@
 #![deny(missing_docs)]
 
 pub mod catalogue;
-#[doc(hidden)]
-pub mod cli;
 pub mod diagnostic;
 pub mod dynamics;
 pub mod energy;

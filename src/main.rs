@@ -1,5 +1,7 @@
-//! The `cellc` command; everything lives in [`cellc::cli`].
+//! The `cellc` command: the command line lives here, in [`cli`], and calls the library's facade.
+
+mod cli;
 
 fn main() -> std::process::ExitCode {
-    cellc::cli::main()
+    cli::main()
 }

@@ -38,13 +38,13 @@ fn json_rows_are_reproducible_and_agree_with_the_table() {
     let row = &doc["instances"][0];
     assert_eq!(row["status"], "optimal");
     assert_eq!(row["violations"].as_array().map(Vec::len), Some(0));
-    let energy = row["energy_j"].as_f64().expect("energy");
+    let energy = row["energy_J"].as_f64().expect("energy");
     // The schedule's activities add up to the energy and the period.
     let acts = row["schedule"].as_array().expect("schedule");
     assert_eq!(acts.len(), 4);
     let sum: f64 = acts
         .iter()
-        .map(|a| a["energy_j"].as_f64().expect("energy"))
+        .map(|a| a["energy_J"].as_f64().expect("energy"))
         .sum();
     assert!((sum - energy).abs() < 1e-6 * energy, "{sum} vs {energy}");
     let period: f64 = acts
@@ -74,8 +74,8 @@ fn the_trace_is_in_the_json_and_its_times_only_with_timings() {
     assert_eq!(row["anytime"], false);
     let trace = row["trace"].as_array().expect("trace");
     assert_eq!(trace.len(), 1);
-    assert_eq!(trace[0]["objective_j"], row["objective_j"]);
-    assert_eq!(trace[0]["bound_j"], row["bound_j"]);
+    assert_eq!(trace[0]["objective_J"], row["objective_J"]);
+    assert_eq!(trace[0]["bound_J"], row["bound_J"]);
     assert!(trace[0].get("seconds").is_none() && row.get("first_schedule_s").is_none());
     let timed = cellc(&["solve", f, "--json", "--timings"]);
     let doc: serde_json::Value = serde_json::from_slice(&timed.stdout).expect("JSON");

@@ -249,7 +249,7 @@ fn tmp(name: &str) -> PathBuf {
     d
 }
 
-/// `energy_j` and `objective_j` of each instance of `cellc solve --json FILE`.
+/// `energy_J` and `objective_J` of each instance of `cellc solve --json FILE`.
 fn optimum(file: &str, instance: Option<&str>) -> Vec<(f64, f64)> {
     let mut args = vec!["solve", "--json", file];
     if let Some(n) = instance {
@@ -264,8 +264,8 @@ fn optimum(file: &str, instance: Option<&str>) -> Vec<(f64, f64)> {
         .iter()
         .map(|r| {
             (
-                r["energy_j"].as_f64().unwrap(),
-                r["objective_j"].as_f64().unwrap(),
+                r["energy_J"].as_f64().unwrap(),
+                r["objective_J"].as_f64().unwrap(),
             )
         })
         .collect()

@@ -220,7 +220,7 @@ fn sigint_during_a_dataset_solve_keeps_the_instances_already_solved() {
         no_panic(&o);
         let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("a whole document");
         let rows = v["instances"].as_array().unwrap();
-        let solved = |r: &serde_json::Value| r["energy_j"].as_f64().is_some_and(f64::is_finite);
+        let solved = |r: &serde_json::Value| r["energy_J"].as_f64().is_some_and(f64::is_finite);
         if o.status.code() == Some(0) {
             // A fast machine solved all five before the signal.
             assert_eq!(rows.len(), 5);
@@ -506,7 +506,7 @@ fn the_command_line_and_the_file_share_their_ranges() {
         let o = run(&["solve", f.to_str().unwrap(), "--json"]);
         assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
         let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-        v["instances"][0]["energy_j"].as_f64().expect("an energy")
+        v["instances"][0]["energy_J"].as_f64().expect("an energy")
     };
     let long = xml.replacen(
         "<max-duration>30</max-duration>",

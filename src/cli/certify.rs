@@ -1,5 +1,5 @@
 //! `cellc energy FILE --op R.OP --exact [--at T,…]`: the DP's energy function against the exact
-//! optimum of the convex formulation ([`crate::scaling::exact`]).
+//! optimum of the convex formulation ([`cellc::scaling::exact`]).
 //!
 //! In: a cell, one motion operation (or all), durations. Out: one row per duration — the DP
 //! value, the exact optimum, its certified lower bound, the DP's excess over the optimum, the
@@ -11,10 +11,10 @@ use std::fmt::Write as _;
 use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
-use crate::model::{Cell, OpId};
-use crate::scaling::exact::{ExactOptions, ExactSolution};
-use crate::scaling::{self, OperationScaling};
-use crate::schedule::pwl;
+use cellc::model::{Cell, OpId};
+use cellc::scaling::exact::{ExactOptions, ExactSolution};
+use cellc::scaling::{self, OperationScaling};
+use cellc::schedule::pwl;
 
 /// One row of the report.
 #[derive(Debug, Clone)]
@@ -152,7 +152,7 @@ pub fn table(name: &str, t0: f64, segments: usize, rows: &[Row]) -> String {
 }
 
 /// `cellc energy --exact`: the report for the chosen operations.
-pub fn run(cell: &Cell, ops: &[OpId], grid: crate::model::DpGrid, at: &[String]) -> CmdResult {
+pub fn run(cell: &Cell, ops: &[OpId], grid: cellc::model::DpGrid, at: &[String]) -> CmdResult {
     let opts = ExactOptions::default();
     for &op in ops {
         let s = OperationScaling::new(cell, op, grid)

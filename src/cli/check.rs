@@ -7,7 +7,7 @@
 
 use super::out;
 use super::{CliError, CmdResult};
-use crate::report::summary::cell_summary;
+use cellc::report::summary::cell_summary;
 
 /// Arguments of `cellc check`.
 #[derive(Debug, clap::Args)]

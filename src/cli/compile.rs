@@ -9,8 +9,8 @@ use std::path::PathBuf;
 use super::out;
 use super::solve::{ScalingArg, SolverArgs, inputs, motion_curves, parse_cycle, sched_err};
 use super::{CliError, CmdResult};
-use crate::model::{CycleBound, Scaling};
-use crate::schedule::{self, Goal};
+use cellc::model::{CycleBound, Scaling};
+use cellc::schedule::{self, Goal};
 
 /// Arguments of `cellc compile`.
 #[derive(Debug, clap::Args)]
@@ -75,7 +75,7 @@ pub fn run(args: &Args) -> CmdResult {
     };
     match &args.output {
         Some(path) => {
-            crate::report::write_atomic(path, text.as_bytes())
+            cellc::report::write_atomic(path, text.as_bytes())
                 .map_err(|e| CliError::message(format!("cannot write {}: {e}", path.display())))?;
             out::eprintln(&format!(
                 "wrote {} ({} columns, {} integer, {} rows)",

@@ -1,13 +1,13 @@
 //! Diagnostics of the span-free errors of the later stages.
 //!
-//! In: an error of [`crate::scaling`] and the operation it concerns. Out: a
+//! In: an error of [`cellc::scaling`] and the operation it concerns. Out: a
 //! [`Diagnostic`] at the operation's span, or at its robot's for errors of the robot model.
 //! Lowering's errors become diagnostics in `lower/error.rs`; these need the cell's spans and so
 //! are placed here, where the CLI renders them.
 
-use crate::diagnostic::Diagnostic;
-use crate::model::{Cell, OpId};
-use crate::scaling::ScalingError;
+use cellc::diagnostic::Diagnostic;
+use cellc::model::{Cell, OpId};
+use cellc::scaling::ScalingError;
 
 /// An error that can be placed at an operation of a cell.
 pub trait Diagnose {

@@ -12,9 +12,9 @@ use std::path::{Path, PathBuf};
 use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
-use crate::model::{Cell, DpGrid, EnergyMethod, OpId};
-use crate::report::plot::{Dash, LineChart, Series};
-use crate::scaling::{self, EnergyCurves};
+use cellc::model::{Cell, DpGrid, EnergyMethod, OpId};
+use cellc::report::plot::{Dash, LineChart, Series};
+use cellc::scaling::{self, EnergyCurves};
 
 /// DP grid overrides shared by `energy`, `study` and `trajectory --duration`.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -231,7 +231,7 @@ pub fn per_op_path(path: &Path, name: &str) -> PathBuf {
 }
 
 fn write(path: &Path, text: &str) -> CmdResult {
-    crate::report::write_atomic(path, text.as_bytes())
+    cellc::report::write_atomic(path, text.as_bytes())
         .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))
 }
 
@@ -248,7 +248,7 @@ pub fn run(args: &Args) -> CmdResult {
             Some(name) => vec![super::find_op(&cell, name)?],
             None => (0..cell.operations.len())
                 .map(OpId)
-                .filter(|&o| matches!(cell.op(o).kind, crate::model::OperationKind::Move(_)))
+                .filter(|&o| matches!(cell.op(o).kind, cellc::model::OperationKind::Move(_)))
                 .collect(),
         };
         return super::certify::run(&cell, &ops, grid, &args.at);
@@ -279,7 +279,7 @@ pub fn run(args: &Args) -> CmdResult {
     }
     if args.json {
         let doc =
-            crate::report::energy::EnergyDoc::new(&curves, &grid, cell.settings.energy_method);
+            cellc::report::energy::EnergyDoc::new(&curves, &grid, cell.settings.energy_method);
         let text = doc
             .to_json()
             .map_err(|e| CliError::message(format!("energy JSON: {e}")))?;
@@ -334,13 +334,13 @@ pub enum ScalingArg {
 pub fn scaled_motion(
     cell: &Cell,
     op: OpId,
-    robot: &crate::dynamics::RobotModel,
-    reference: &crate::trajectory::Reference,
+    robot: &cellc::dynamics::RobotModel,
+    reference: &cellc::trajectory::Reference,
     duration: &str,
     strategy: ScalingArg,
     grid: &GridArgs,
     period: f64,
-) -> Result<(crate::trajectory::export::Sampled, f64, String), CliError> {
+) -> Result<(cellc::trajectory::export::Sampled, f64, String), CliError> {
     let t = super::trajectory::parse_period(duration).map_err(CliError::Usage)?;
     super::trajectory::check_samples(&cell.op(op).qualified_name(), t, period)?;
     let method = grid.method(cell.settings.energy_method);
@@ -384,7 +384,7 @@ fn exact_motion(
     s: &scaling::OperationScaling,
     t: f64,
     period: f64,
-) -> Result<(crate::trajectory::export::Sampled, f64, String), CliError> {
+) -> Result<(cellc::trajectory::export::Sampled, f64, String), CliError> {
     use scaling::exact::{self, ExactOptions};
     let name = cell.op(op).qualified_name();
     let fail = |e: exact::ExactError| CliError::message(format!("{name}: {e}"));
@@ -409,7 +409,7 @@ fn exact_motion(
 }
 
 /// The power profile of a sampled trajectory (paper Fig. 3).
-pub fn power_chart(name: &str, table: &crate::trajectory::export::Table) -> LineChart {
+pub fn power_chart(name: &str, table: &cellc::trajectory::export::Table) -> LineChart {
     LineChart {
         title: format!("Power of {name}"),
         x_label: "time [s]".into(),
@@ -433,7 +433,7 @@ pub fn power_chart(name: &str, table: &crate::trajectory::export::Table) -> Line
 pub fn write_power_plot(
     path: &Path,
     name: &str,
-    table: &crate::trajectory::export::Table,
+    table: &cellc::trajectory::export::Table,
 ) -> CmdResult {
     write(path, &power_chart(name, table).to_svg())
 }

@@ -5,7 +5,7 @@
 
 use super::out;
 use super::{CliError, CmdResult};
-use crate::span::SourceMap;
+use cellc::span::SourceMap;
 
 /// Arguments of `cellc fmt`.
 #[derive(Debug, clap::Args)]
@@ -20,23 +20,23 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
     let written = args.file.to_string_lossy().into_owned();
-    let bytes = crate::input::read(&args.file)
+    let bytes = cellc::input::read(&args.file)
         .map_err(|e| CliError::message(format!("cannot read `{written}`: {e}")))?;
-    let (text, bad) = crate::syntax::decode(&bytes);
+    let (text, bad) = cellc::syntax::decode(&bytes);
     let mut sources = SourceMap::default();
     let id = sources.add(
         written.clone(),
         args.file.clone(),
-        crate::syntax::printable(&text),
+        cellc::syntax::printable(&text),
     );
     if let Some(offset) = bad {
         return Err(CliError::diagnostics(
             &sources,
-            &[crate::syntax::not_utf8(id, offset)],
+            &[cellc::syntax::not_utf8(id, offset)],
         ));
     }
     let formatted =
-        crate::format::format(&text, id).map_err(|d| CliError::diagnostics(&sources, &[*d]))?;
+        cellc::format::format(&text, id).map_err(|d| CliError::diagnostics(&sources, &[*d]))?;
     if args.check {
         if formatted != text {
             return Err(CliError::message(format!(

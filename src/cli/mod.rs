@@ -12,9 +12,9 @@ use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
-use crate::diagnostic::{self, Diagnostic};
-use crate::model::{Cell, OpId, OperationKind};
-use crate::span::SourceMap;
+use cellc::diagnostic::{self, Diagnostic};
+use cellc::model::{Cell, OpId, OperationKind};
+use cellc::span::SourceMap;
 
 pub mod certify;
 pub mod check;
@@ -135,8 +135,8 @@ impl CliError {
     }
 }
 
-impl From<crate::lower::Failed> for CliError {
-    fn from(f: crate::lower::Failed) -> Self {
+impl From<cellc::lower::Failed> for CliError {
+    fn from(f: cellc::lower::Failed) -> Self {
         CliError::Diagnostics {
             diagnostics: f.diagnostics(),
             sources: f.sources,
@@ -173,7 +173,7 @@ pub type CmdResult = Result<(), CliError>;
 /// Parses and lowers a cell file, rendering any diagnostics into a [`CliError`].
 /// Warnings are printed to stderr and do not fail.
 pub fn load_cell(path: &Path) -> Result<Cell, CliError> {
-    let (cell, warnings) = crate::lower::load_file(path)?;
+    let (cell, warnings) = cellc::lower::load_file(path)?;
     let mut diags: Vec<Diagnostic> = warnings.iter().map(|w| w.to_diagnostic()).collect();
     diags.extend(rounding_warnings(&cell));
     if !diags.is_empty() {
@@ -183,10 +183,10 @@ pub fn load_cell(path: &Path) -> Result<Cell, CliError> {
 }
 
 /// A warning per sampled motion whose accelerations its rounding dominates
-/// ([`crate::trajectory::sampled::rounding`]). A file that cannot be read is left to the
+/// ([`cellc::trajectory::sampled::rounding`]). A file that cannot be read is left to the
 /// error of the stage that reads it.
 fn rounding_warnings(cell: &Cell) -> Vec<Diagnostic> {
-    use crate::model::Path as Motion;
+    use cellc::model::Path as Motion;
     let mut out = Vec::new();
     for op in &cell.operations {
         let OperationKind::Move(Motion::Samples { written, path, .. }) = &op.kind else {
@@ -195,10 +195,10 @@ fn rounding_warnings(cell: &Cell) -> Vec<Diagnostic> {
         let Some(dof) = cell.robots.get(op.robot.0).and_then(|r| r.dof) else {
             continue;
         };
-        let Ok(text) = crate::input::read_to_string(path) else {
+        let Ok(text) = cellc::input::read_to_string(path) else {
             continue;
         };
-        if let Some(r) = crate::trajectory::sampled::rounding(&text, dof) {
+        if let Some(r) = cellc::trajectory::sampled::rounding(&text, dof) {
             out.push(
                 Diagnostic::warning(
                     format!(

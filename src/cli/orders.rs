@@ -1,6 +1,6 @@
 //! `cellc orders FILE [--at 100%,101%,105%,110%]`: the paper's count of orderings (section IV:
 //! 1280 valid integer combinations, 44 feasible near the minimum cycle) for a cell, by
-//! enumeration ([`crate::schedule::enumerate`]), with every duration at its shortest (T0 for
+//! enumeration ([`cellc::schedule::enumerate`]), with every duration at its shortest (T0 for
 //! motions, from the time-optimal parametrization; no DP is run).
 //!
 //! Prints the disjunctions, how many the precedences decide, the combinations of the free ones
@@ -10,8 +10,8 @@
 use std::path::PathBuf;
 
 use super::{CliError, CmdResult};
-use crate::model::{Cell, OpId, OperationKind};
-use crate::schedule::enumerate;
+use cellc::model::{Cell, OpId, OperationKind};
+use cellc::schedule::enumerate;
 
 /// Arguments of `cellc orders`.
 #[derive(Debug, clap::Args)]
@@ -28,10 +28,10 @@ pub struct Args {
 pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, CliError> {
     let mut robots = Vec::with_capacity(cell.robots.len());
     for r in &cell.robots {
-        let model = crate::dynamics::RobotModel::from_robot(r).map_err(|e| {
+        let model = cellc::dynamics::RobotModel::from_robot(r).map_err(|e| {
             CliError::diagnostics(
                 &cell.sources,
-                &[crate::diagnostic::Diagnostic::error(e.to_string(), r.span)],
+                &[cellc::diagnostic::Diagnostic::error(e.to_string(), r.span)],
             )
         })?;
         robots.push(model);
@@ -44,7 +44,7 @@ pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, CliError> {
             OperationKind::Given(f) => f.domain().0.max(lo),
             OperationKind::Move(_) => {
                 let id = OpId(i);
-                let t0 = crate::trajectory::reference(cell, id, &robots[op.robot.0])
+                let t0 = cellc::trajectory::reference(cell, id, &robots[op.robot.0])
                     .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, id)]))?
                     .t0;
                 t0.max(lo)

@@ -14,8 +14,8 @@ use std::path::PathBuf;
 use super::diagnose::Diagnose;
 use super::energy::{GridArgs, ScalingArg};
 use super::{CliError, CmdResult};
-use crate::report::plot::{Dash, LineChart, Series};
-use crate::scaling::{self, trace::Strategy};
+use cellc::report::plot::{Dash, LineChart, Series};
+use cellc::scaling::{self, trace::Strategy};
 
 /// Arguments of `cellc profiles`.
 #[derive(Debug, clap::Args)]
@@ -86,7 +86,7 @@ pub fn run(args: &Args) -> CmdResult {
     }
     if let Some(path) = &args.plot {
         let svg = chart(&name, args.scaling, &profiles).to_svg();
-        crate::report::write_atomic(path, svg.as_bytes())
+        cellc::report::write_atomic(path, svg.as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     if args.csv {

@@ -2,7 +2,7 @@
 //!
 //! In: a length and a label. Out: an indicatif bar on stderr, or nothing when stderr is not a
 //! terminal. The library reports progress through plain callbacks
-//! ([`crate::scaling::cell_energy`]); this is where they meet the terminal.
+//! ([`cellc::scaling::cell_energy`]); this is where they meet the terminal.
 
 use std::io::IsTerminal;
 
@@ -21,18 +21,18 @@ pub fn progress_bar(show: bool, len: u64, what: &str) -> Option<ProgressBar> {
     Some(bar)
 }
 
-/// The energy functions of every motion of `cell` on `grid` ([`crate::scaling::cell_energy_with`]),
+/// The energy functions of every motion of `cell` on `grid` ([`cellc::scaling::cell_energy_with`]),
 /// with a bar counting the motions when `show` and stderr is a terminal.
 pub fn cell_energy(
-    cell: &crate::model::Cell,
-    grid: crate::model::DpGrid,
+    cell: &cellc::model::Cell,
+    grid: cellc::model::DpGrid,
     show: bool,
-) -> Result<Vec<Option<crate::scaling::EnergyCurves>>, super::CliError> {
+) -> Result<Vec<Option<cellc::scaling::EnergyCurves>>, super::CliError> {
     use super::diagnose::Diagnose;
     let motions = cell
         .operations
         .iter()
-        .filter(|o| matches!(o.kind, crate::model::OperationKind::Move(_)))
+        .filter(|o| matches!(o.kind, cellc::model::OperationKind::Move(_)))
         .count();
     let bar = progress_bar(show, motions as u64, "energy functions");
     let tick = || {
@@ -40,7 +40,7 @@ pub fn cell_energy(
             b.inc(1);
         }
     };
-    let result = crate::scaling::cell_energy_with(cell, grid, &tick);
+    let result = cellc::scaling::cell_energy_with(cell, grid, &tick);
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -64,8 +64,8 @@ pub fn anytime_line(label: &str) -> Option<ProgressBar> {
 }
 
 /// The line's text at trace point `p`.
-pub fn anytime_message(p: &crate::schedule::cyclic::TracePoint) -> String {
-    let gap = crate::schedule::cyclic::anytime::gap(p.objective, p.bound);
+pub fn anytime_message(p: &cellc::schedule::cyclic::TracePoint) -> String {
+    let gap = cellc::schedule::cyclic::anytime::gap(p.objective, p.bound);
     if p.objective.is_finite() {
         format!(
             "incumbent {:.2} J, bound {:.2} J, gap {:.3} %",

@@ -11,11 +11,11 @@ use super::diagnose::Diagnose;
 use super::out;
 use super::outdir::OutDir;
 use super::{CliError, CmdResult};
-use crate::milp::{HighsOption, SolveError, SolveOptions};
-use crate::model::{Cell, CycleBound, OperationKind, Scaling};
-use crate::report::{gantt, json, table};
-use crate::schedule::{self, Inputs, MotionCurves, Schedule, ScheduleError, ScheduleOptions};
-use crate::span::Span;
+use cellc::milp::{HighsOption, SolveError, SolveOptions};
+use cellc::model::{Cell, CycleBound, OperationKind, Scaling};
+use cellc::report::{gantt, json, table};
+use cellc::schedule::{self, Inputs, MotionCurves, Schedule, ScheduleError, ScheduleOptions};
+use cellc::span::Span;
 
 /// Scaling strategy on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -70,7 +70,7 @@ pub struct SolverArgs {
 pub enum Threads {
     /// One per core (`auto`).
     Auto,
-    /// This many, 1..=[`crate::lower::MAX_THREADS`].
+    /// This many, 1..=[`cellc::lower::MAX_THREADS`].
     Count(usize),
 }
 
@@ -93,10 +93,10 @@ pub fn parse_threads(text: &str) -> Result<Threads, String> {
         return Ok(Threads::Auto);
     }
     match t.parse::<usize>() {
-        Ok(n) if (1..=crate::lower::MAX_THREADS).contains(&n) => Ok(Threads::Count(n)),
+        Ok(n) if (1..=cellc::lower::MAX_THREADS).contains(&n) => Ok(Threads::Count(n)),
         _ => Err(format!(
             "expected `auto` or a whole number from 1 to {}, got `{text}`",
-            crate::lower::MAX_THREADS
+            cellc::lower::MAX_THREADS
         )),
     }
 }
@@ -202,7 +202,7 @@ pub fn tuning(
             .transpose()
     };
     opts.solver.log = var("CELLC_HIGHS_LOG").is_some();
-    opts.solver.on_log = Some(crate::milp::LogSink(std::sync::Arc::new(|line: &str| {
+    opts.solver.on_log = Some(cellc::milp::LogSink(std::sync::Arc::new(|line: &str| {
         super::out::eprintln(line);
     })));
     opts.pair_bounds = var("CELLC_NO_PAIRS").is_none();
@@ -337,11 +337,11 @@ pub fn parse_cycle(text: &str) -> Result<CycleBound, CliError> {
     if v.is_nan() || v <= 0.0 || !v.is_finite() {
         return Err(bad());
     }
-    if v * scale > crate::model::MAX_CYCLE {
+    if v * scale > cellc::model::MAX_CYCLE {
         return Err(CliError::Usage(format!(
             "cycle bound `{text}` is too long: it must be {} ({})",
-            crate::model::MAX_CYCLE_TEXT,
-            crate::model::MAX_CYCLE_WHY
+            cellc::model::MAX_CYCLE_TEXT,
+            cellc::model::MAX_CYCLE_WHY
         )));
     }
     Ok(CycleBound::Absolute {
@@ -372,7 +372,7 @@ pub fn write_trajectories(
     s: &Schedule,
     scaling: Scaling,
 ) -> Result<usize, CliError> {
-    use crate::scaling::{OperationScaling, trace};
+    use cellc::scaling::{OperationScaling, trace};
     let mut written = 0;
     for r in &s.ops {
         let Some(op) = cell.operations.get(r.op.0) else {
@@ -393,8 +393,8 @@ pub fn write_trajectories(
         let traced = trace::trace(&sc, d, strategy, cell.settings.controller_period)
             .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, r.op)]))?;
         dir.write(
-            &crate::milp::bounded_name(format!("trajectory-{}.csv", op.qualified_name())),
-            crate::trajectory::export::to_csv(&traced.table).as_bytes(),
+            &cellc::milp::bounded_name(format!("trajectory-{}.csv", op.qualified_name())),
+            cellc::trajectory::export::to_csv(&traced.table).as_bytes(),
         )?;
         written += 1;
     }
@@ -447,11 +447,11 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
     if let Some(text) = args
         .cycle
         .as_deref()
-        .filter(|_| seconds > crate::model::MAX_CYCLE)
+        .filter(|_| seconds > cellc::model::MAX_CYCLE)
     {
         return Err(CliError::Usage(format!(
             "cycle bound `{text}` is {seconds:.3e} s, too long: it must be {}",
-            crate::model::MAX_CYCLE_TEXT
+            cellc::model::MAX_CYCLE_TEXT
         )));
     }
     let energy = || schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts));

@@ -16,9 +16,9 @@ use super::energy::GridArgs;
 use super::find_op;
 use super::out;
 use super::{CliError, CmdResult};
-use crate::model::DpGrid;
-use crate::report::plot::{Dash, LineChart, Series};
-use crate::scaling::{EnergyCurves, OperationScaling};
+use cellc::model::DpGrid;
+use cellc::report::plot::{Dash, LineChart, Series};
+use cellc::scaling::{EnergyCurves, OperationScaling};
 
 /// Arguments of `cellc study`.
 #[derive(Debug, clap::Args)]
@@ -128,12 +128,12 @@ pub fn errors(c: &EnergyCurves, bench: &EnergyCurves) -> (f64, f64) {
 }
 
 fn run_grid(
-    cell: &crate::model::Cell,
-    op: crate::model::OpId,
+    cell: &cellc::model::Cell,
+    op: cellc::model::OpId,
     grid: DpGrid,
 ) -> Result<(EnergyCurves, f64), CliError> {
     let start = std::time::Instant::now();
-    let s = OperationScaling::with_method(cell, op, grid, crate::model::EnergyMethod::Dp)
+    let s = OperationScaling::with_method(cell, op, grid, cellc::model::EnergyMethod::Dp)
         .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
     let c = s
         .curves()
@@ -255,7 +255,7 @@ pub fn run(args: &Args) -> CmdResult {
             series,
             log_y: true,
         };
-        crate::report::write_atomic(path, chart.to_svg().as_bytes())
+        cellc::report::write_atomic(path, chart.to_svg().as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     Ok(())

@@ -4,7 +4,7 @@
 //! The minimum cycle time is computed once (every duration at T0, the same for all scalings);
 //! then, for each bound `ratio × minimum`, the least-energy schedule under each scaling, checked.
 //! Prints a table; `--out DIR` writes `sweep.csv`, `sweep.json` and `sweep.svg` (the plot),
-//! all drawn by [`crate::report::sweep`].
+//! all drawn by [`cellc::report::sweep`].
 
 use std::path::PathBuf;
 
@@ -12,9 +12,9 @@ use super::out;
 use super::outdir::OutDir;
 use super::solve::{Budget, SolverArgs, inputs, motion_curves, pool, sched_err, solve_err};
 use super::{CliError, CmdResult};
-use crate::report::json::{self, SweepStatus};
-use crate::report::sweep::{self, Point, SCALINGS};
-use crate::schedule::{self, MinCycle};
+use cellc::report::json::{self, SweepStatus};
+use cellc::report::sweep::{self, Point, SCALINGS};
+use cellc::schedule::{self, MinCycle};
 
 /// Arguments of `cellc sweep`.
 #[derive(Debug, clap::Args)]
@@ -75,16 +75,16 @@ pub fn point_count(from: f64, to: f64, step: f64) -> Result<usize, CliError> {
 }
 
 /// Energy of the process steps (`hold` operations) among a schedule's per-operation energies.
-fn process_energy(cell: &crate::model::Cell, per_op: &[f64]) -> f64 {
+fn process_energy(cell: &cellc::model::Cell, per_op: &[f64]) -> f64 {
     (cell.operations.iter().zip(per_op))
-        .filter(|(o, _)| matches!(o.kind, crate::model::OperationKind::Hold { .. }))
+        .filter(|(o, _)| matches!(o.kind, cellc::model::OperationKind::Hold { .. }))
         .map(|(_, e)| e)
         .sum()
 }
 
 /// Runs the sweep and returns the minimum cycle time and the points (those solved before a
 /// signal, when one came: see [`super::signal::received`]).
-pub fn sweep(args: &Args) -> Result<(crate::model::Cell, MinCycle, Vec<Point>), CliError> {
+pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), CliError> {
     let (from, to, step) = (
         percent(&args.from)?,
         percent(&args.to)?,

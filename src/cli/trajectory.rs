@@ -13,8 +13,8 @@ use std::path::PathBuf;
 
 use super::out;
 use super::{CliError, CmdResult};
-use crate::dynamics::RobotModel;
-use crate::trajectory::{self, export};
+use cellc::dynamics::RobotModel;
+use cellc::trajectory::{self, export};
 
 /// Arguments of `cellc trajectory`.
 #[derive(Debug, clap::Args)]
@@ -81,10 +81,10 @@ pub fn parse_period(text: &str) -> Result<f64, String> {
 }
 
 /// [`parse_period`] for a sampling period (`--rate`): at least
-/// [`crate::lower::MIN_CONTROLLER_PERIOD`], as the file's `controller_period`.
+/// [`cellc::lower::MIN_CONTROLLER_PERIOD`], as the file's `controller_period`.
 pub fn parse_rate(text: &str) -> Result<f64, String> {
     let p = parse_period(text)?;
-    if p < crate::lower::MIN_CONTROLLER_PERIOD {
+    if p < cellc::lower::MIN_CONTROLLER_PERIOD {
         return Err(format!(
             "the sampling period must be at least 0.1 ms (10 000 samples per second), got `{text}`"
         ));
@@ -93,16 +93,16 @@ pub fn parse_rate(text: &str) -> Result<f64, String> {
 }
 
 /// Checks that a trajectory of `duration` sampled every `period` has at most
-/// [`crate::lower::MAX_SAMPLES`] samples.
+/// [`cellc::lower::MAX_SAMPLES`] samples.
 pub fn check_samples(name: &str, duration: f64, period: f64) -> Result<(), CliError> {
     let n = duration / period;
-    if n.is_finite() && n <= crate::lower::MAX_SAMPLES {
+    if n.is_finite() && n <= cellc::lower::MAX_SAMPLES {
         return Ok(());
     }
     Err(CliError::message(format!(
         "{name}: {duration:.6e} s sampled every {period} s is {n:.3e} samples; at most {:e} \
          are written (use a longer controller_period or --rate)",
-        crate::lower::MAX_SAMPLES
+        cellc::lower::MAX_SAMPLES
     )))
 }
 
@@ -133,7 +133,7 @@ pub fn run(args: &Args) -> CmdResult {
     let robot = RobotModel::from_robot(robot_decl).map_err(|e| {
         CliError::diagnostics(
             &cell.sources,
-            &[crate::diagnostic::Diagnostic::error(
+            &[cellc::diagnostic::Diagnostic::error(
                 e.to_string(),
                 robot_decl.span,
             )],
@@ -168,7 +168,7 @@ pub fn run(args: &Args) -> CmdResult {
 
     let table = export::evaluate(&robot, motion, cell.settings.regeneration);
     if let Some(path) = &args.output {
-        crate::report::write_atomic(path, export::to_csv(&table).as_bytes())
+        cellc::report::write_atomic(path, export::to_csv(&table).as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     if args.duration.is_none() {

@@ -46,20 +46,27 @@ pub struct Grid {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OperationCurves {
     /// Execution times t_f, s, increasing from T0 to `stretch · T0`.
+    #[serde(rename = "durations_s")]
     pub durations: Vec<Num>,
     /// Dynamic time scaling E*(t_f), J (`null` where infeasible on the grid).
+    #[serde(rename = "dynamic_J")]
     pub dynamic: Vec<Num>,
     /// Holding power at the end pose, W.
+    #[serde(rename = "hold_power_end_W")]
     pub hold_power_end: Num,
     /// Holding power at the start pose, W.
+    #[serde(rename = "hold_power_start_W")]
     pub hold_power_start: Num,
     /// Linear scaling, J.
+    #[serde(rename = "linear_J")]
     pub linear: Vec<Num>,
     /// No scaling: E(T0) plus holding at the end pose, J.
+    #[serde(rename = "none_J")]
     pub none: Vec<Num>,
     /// The operation's qualified name, `robot.op`.
     pub op: String,
     /// Time-optimal duration T0, s.
+    #[serde(rename = "t0_s")]
     pub t0: Num,
 }
 

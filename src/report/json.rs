@@ -10,7 +10,7 @@
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::milp::SolveStatus;
-use crate::model::{Cell, OperationKind, Scaling};
+use crate::model::{Cell, EnergyMethod, OperationKind, Scaling};
 use crate::schedule::Schedule;
 
 /// Schema identifier of `results.json`, written as `"schema"`.
@@ -76,6 +76,8 @@ pub struct Results {
     pub cycle: Cycle,
     /// Energy recomputed by the checker from the true functions.
     pub energy: Energy,
+    /// How the energy functions were computed (the cell's `energy_method`).
+    pub energy_method: EnergyMethod,
     /// Every operation, in declaration order.
     pub operations: Vec<Operation>,
     /// The worst PWL error over all operations.
@@ -289,6 +291,7 @@ pub fn results(
             operations_j: Num(e.operations),
             total_j: Num(e.total),
         },
+        energy_method: cell.settings.energy_method,
         operations: operations(cell, s),
         pwl: PwlError {
             worst_error_j: Num(werr),

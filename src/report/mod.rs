@@ -97,6 +97,7 @@ pub fn plural(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
 }
 
+pub mod benchmark;
 pub mod energy;
 pub mod gantt;
 pub mod json;

@@ -14,6 +14,10 @@ use std::fmt;
 use crate::dynamics::{self, Data, Drive, RobotModel};
 use crate::model::Regeneration;
 
+mod csv;
+
+pub use csv::{CsvError, Evaluation, evaluate_csv};
+
 /// Electrical input power of one joint's motor, W (paper eq. 7):
 /// `P = R / (K_T² K_R²) T² + (K_V / K_T) T q'`, with `T` the joint-side torque (N·m) and `q'` the
 /// joint velocity (rad/s). Negative when the motor brakes and regenerates.
