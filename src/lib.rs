@@ -35,6 +35,7 @@ pub mod input;
 pub mod lower;
 pub mod milp;
 pub mod model;
+pub mod pipeline;
 pub(crate) mod numcsv;
 pub mod report;
 pub mod scaling;

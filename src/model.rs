@@ -148,6 +148,58 @@ pub enum CycleBound {
     },
 }
 
+impl CycleBound {
+    /// Parses a cycle bound: `95s`, `95 s`, `1500ms`, `2min`, `110%min`, `110% min`, `110%`.
+    pub fn parse(text: &str) -> Result<CycleBound, String> {
+        let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
+        let bad = || {
+            format!(
+                "invalid cycle bound `{text}`: write seconds (`95s`, `1500ms`, `2min`) or a \
+                 percentage of the minimum (`110%min`)"
+            )
+        };
+        let span = Span::default();
+        if let Some(pos) = t.find('%') {
+            let (num, rest) = t.split_at(pos);
+            let rest = &rest[1..];
+            let rest = rest.strip_prefix("of").unwrap_or(rest);
+            if !(rest.is_empty() || rest == "min" || rest == "minimum") {
+                return Err(bad());
+            }
+            let v: f64 = num.parse().map_err(|_| bad())?;
+            if v.is_nan() || v <= 0.0 || !v.is_finite() {
+                return Err(bad());
+            }
+            return Ok(CycleBound::RelativeToMinimum {
+                ratio: v / 100.0,
+                span,
+            });
+        }
+        let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
+            (n, 1e-3)
+        } else if let Some(n) = t.strip_suffix("min") {
+            (n, 60.0)
+        } else if let Some(n) = t.strip_suffix('s') {
+            (n, 1.0)
+        } else {
+            (t.as_str(), 1.0)
+        };
+        let v: f64 = num.parse().map_err(|_| bad())?;
+        if v.is_nan() || v <= 0.0 || !v.is_finite() {
+            return Err(bad());
+        }
+        if v * scale > MAX_CYCLE {
+            return Err(format!(
+                "cycle bound `{text}` is too long: it must be {MAX_CYCLE_TEXT} ({MAX_CYCLE_WHY})"
+            ));
+        }
+        Ok(CycleBound::Absolute {
+            seconds: v * scale,
+            span,
+        })
+    }
+}
+
 /// Time-scaling strategy (paper section II).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]

@@ -7,8 +7,6 @@
 //! piecewise-linear approximation uses and at every `--at` duration.
 
 use std::fmt::Write as _;
-
-use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
 use cellc::model::{Cell, OpId};

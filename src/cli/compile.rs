@@ -7,10 +7,10 @@
 use std::path::PathBuf;
 
 use super::out;
-use super::solve::{ScalingArg, SolverArgs, inputs, motion_curves, parse_cycle, sched_err};
+use super::solve::{ScalingArg, SolverArgs, parse_cycle, solve_err};
 use super::{CliError, CmdResult};
-use cellc::model::{CycleBound, Scaling};
-use cellc::schedule::{self, Goal};
+use cellc::model::Scaling;
+use cellc::pipeline;
 
 /// Arguments of `cellc compile`.
 #[derive(Debug, clap::Args)]
@@ -43,31 +43,16 @@ pub fn run(args: &Args) -> CmdResult {
         super::outdir::check_file(p)?;
     }
     let cell = super::load_cell(&args.file)?;
-    let scaling = args.scaling.map_or(cell.settings.scaling, Scaling::from);
-    let curves = motion_curves(&cell)?;
-    let inp = inputs(&cell, &curves, scaling)?;
-    let goal = if args.min_cycle {
-        Goal::MinCycle
-    } else {
-        let bound = match &args.cycle {
-            Some(t) => Some(parse_cycle(t)?),
-            None => cell.settings.cycle,
-        };
-        let seconds = match bound {
-            Some(CycleBound::Absolute { seconds, .. }) => seconds,
-            _ => {
-                let mc = schedule::min_cycle(&cell, &inp, &args.solver.options(&cell)?)
-                    .map_err(|e| sched_err(&cell, &e))?;
-                schedule::compile::bound_seconds(bound, mc.seconds)
-            }
-        };
-        Goal::Energy { bound: seconds }
+    let req = pipeline::CompileRequest {
+        min_cycle: args.min_cycle,
+        scaling: args.scaling.map(Scaling::from),
+        cycle: args.cycle.as_deref().map(parse_cycle).transpose()?,
+        options: args.solver.options(&cell)?,
     };
-    let c = match goal {
-        Goal::MinCycle => schedule::solve::min_cycle_model(&cell, &inp).map(|(c, _)| c),
-        goal => schedule::compile(&cell, &inp, goal),
-    }
-    .map_err(|e| sched_err(&cell, &e))?;
+    let c = super::progress::with_motion_bar(&cell, true, |tick| {
+        pipeline::compile_cell(&cell, &req, tick)
+    })
+    .map_err(|e| solve_err(&cell, &e))?;
     let text = if args.mps {
         c.problem.to_mps()
     } else {

@@ -8,11 +8,9 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-use super::diagnose::Diagnose;
 use super::out;
 use super::{CliError, CmdResult};
-use cellc::model::{Cell, DpGrid, EnergyMethod, OpId};
+use cellc::model::{DpGrid, EnergyMethod, OpId};
 use cellc::report::plot::{Dash, LineChart, Series};
 use cellc::scaling::{self, EnergyCurves};
 
@@ -325,87 +323,6 @@ pub enum ScalingArg {
     /// The exact optimum of the convex formulation at this one duration (an SOCP solved by
     /// Clarabel; `scaling::exact::clarabel`).
     Exact,
-}
-
-/// The trajectory of `op` stretched to `duration` (text such as `2.5s`), sampled every `period`
-/// seconds, for `cellc trajectory --duration`: the samples, the duration and a label. Prints the
-/// DP's energy next to the energy recomputed from the samples.
-#[allow(clippy::too_many_arguments)]
-pub fn scaled_motion(
-    cell: &Cell,
-    op: OpId,
-    robot: &cellc::dynamics::RobotModel,
-    reference: &cellc::trajectory::Reference,
-    duration: &str,
-    strategy: ScalingArg,
-    grid: &GridArgs,
-    period: f64,
-) -> Result<(cellc::trajectory::export::Sampled, f64, String), CliError> {
-    let t = super::trajectory::parse_period(duration).map_err(CliError::Usage)?;
-    super::trajectory::check_samples(&cell.op(op).qualified_name(), t, period)?;
-    let method = grid.method(cell.settings.energy_method);
-    let grid = grid.apply(cell.settings.dp)?;
-    let s = scaling::OperationScaling::from_parts_with(
-        robot.clone(),
-        reference.clone(),
-        grid,
-        cell.settings.regeneration,
-        method,
-    )
-    .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-    let strategy = match strategy {
-        ScalingArg::Dynamic => scaling::trace::Strategy::Dynamic,
-        ScalingArg::Linear => scaling::trace::Strategy::Linear,
-        ScalingArg::Exact => return exact_motion(cell, op, &s, t, period),
-    };
-    let traced = scaling::trace::trace(&s, t, strategy, period)
-        .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))?;
-    let kind = match strategy {
-        scaling::trace::Strategy::Dynamic => "dynamic scaling",
-        scaling::trace::Strategy::Linear | scaling::trace::Strategy::Clarabel => "linear scaling",
-    };
-    out::println(&format!(
-        "{kind} to {:.4} s ({:.4} x T0): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %)",
-        traced.duration,
-        traced.duration / s.t0(),
-        traced.predicted,
-        traced.energy,
-        100.0 * traced.rel_diff
-    ))?;
-    let label = format!("{kind}, {:.4} s", traced.duration);
-    Ok((traced.table.motion, traced.duration, label))
-}
-
-/// [`scaled_motion`] with the exact optimum: the SOCP's trajectory of duration `t` (the motion,
-/// then rest at its end pose if it is shorter), its energy next to the recomputed one.
-fn exact_motion(
-    cell: &Cell,
-    op: OpId,
-    s: &scaling::OperationScaling,
-    t: f64,
-    period: f64,
-) -> Result<(cellc::trajectory::export::Sampled, f64, String), CliError> {
-    use scaling::exact::{self, ExactOptions};
-    let name = cell.op(op).qualified_name();
-    let fail = |e: exact::ExactError| CliError::message(format!("{name}: {e}"));
-    let opts = ExactOptions::default();
-    let sol = s
-        .exact_model(&opts)
-        .and_then(|m| m.solve(t, &opts))
-        .map_err(fail)?;
-    let tr = scaling::trace::solution(s, &sol, period);
-    out::println(&format!(
-        "exact optimum to {:.4} s ({:.4} x T0; motion {:.4} s): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %), lower bound {:.3} J, dE/dt_f {:.3} J/s",
-        t,
-        t / s.t0(),
-        sol.motion_duration,
-        tr.predicted,
-        tr.energy,
-        100.0 * tr.rel_diff,
-        sol.lower_bound,
-        sol.slope
-    ))?;
-    Ok((tr.table.motion, t, format!("exact optimum, {t:.4} s")))
 }
 
 /// The power profile of a sampled trajectory (paper Fig. 3).

@@ -17,7 +17,8 @@ use super::{CliError, CmdResult};
 use cellc::import::{Dataset, parse_dataset};
 use cellc::milp::SolveOptions;
 use cellc::model::PwlTolerance;
-use cellc::report::benchmark::{Doc, SCHEMA, row, table};
+use cellc::pipeline::{self, PipelineError};
+use cellc::report::benchmark::{Doc, SCHEMA, table};
 use cellc::report::json;
 use cellc::schedule::cyclic::{self, CyclicError, CyclicOptions};
 
@@ -133,8 +134,11 @@ pub fn selected(data: &Dataset, instance: Option<usize>) -> Result<Vec<usize>, C
 }
 
 /// An error of the scheduler placed at the dataset's element.
-fn cyclic_error(data: &Dataset, e: CyclicError) -> CliError {
+fn cyclic_error(data: &Dataset, e: PipelineError) -> CliError {
     use cellc::diagnostic::Diagnostic;
+    let PipelineError::Cyclic(e) = e else {
+        return CliError::message(e.to_string());
+    };
     match e {
         CyclicError::NoMode { span, .. } | CyclicError::NotConvex { span, .. } => {
             CliError::diagnostics(&data.sources, &[Diagnostic::error(e.to_string(), span)])
@@ -221,13 +225,13 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
                 b.set_message(super::progress::anytime_message(p));
             }
         };
-        let r = cyclic::solve_with(&data.instances[k], &opts, Some(&tell));
+        let r = pipeline::solve_instance(&data, k, &opts, args.timings, Some(&tell));
         if let Some(b) = &line {
             b.finish_and_clear();
         }
-        let r = r.map_err(|e| cyclic_error(&data, e))?;
-        rows.push(row(&data, k, &r, args.timings));
-        first.push(r.first_schedule);
+        let (row, first_schedule) = r.map_err(|e| cyclic_error(&data, e))?;
+        rows.push(row);
+        first.push(first_schedule);
     }
     // A signal while the results are printed ends cellc after them, not halfway.
     if args.json {

@@ -19,7 +19,6 @@ use cellc::span::SourceMap;
 pub mod certify;
 pub mod check;
 pub mod compile;
-pub mod diagnose;
 pub mod dynamics;
 pub mod energy;
 pub mod fmt;

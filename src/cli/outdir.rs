@@ -155,11 +155,6 @@ impl OutDir {
         })
     }
 
-    /// The directory to write into.
-    pub fn path(&self) -> &Path {
-        &self.staging
-    }
-
     /// Writes one file `name` into the directory. A name that a file cellc did not write
     /// already holds is refused.
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), CliError> {

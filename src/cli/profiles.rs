@@ -10,8 +10,6 @@
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
-
-use super::diagnose::Diagnose;
 use super::energy::{GridArgs, ScalingArg};
 use super::{CliError, CmdResult};
 use cellc::report::plot::{Dash, LineChart, Series};

@@ -21,14 +21,13 @@ pub fn progress_bar(show: bool, len: u64, what: &str) -> Option<ProgressBar> {
     Some(bar)
 }
 
-/// The energy functions of every motion of `cell` on `grid` ([`cellc::scaling::cell_energy_with`]),
-/// with a bar counting the motions when `show` and stderr is a terminal.
-pub fn cell_energy(
+/// Runs `f` with a tick that advances a bar counting the motions of `cell` (shown when `show`
+/// and stderr is a terminal): the library's progress callback for its energy functions.
+pub fn with_motion_bar<T>(
     cell: &cellc::model::Cell,
-    grid: cellc::model::DpGrid,
     show: bool,
-) -> Result<Vec<Option<cellc::scaling::EnergyCurves>>, super::CliError> {
-    use super::diagnose::Diagnose;
+    f: impl FnOnce(&(dyn Fn() + Sync)) -> T,
+) -> T {
     let motions = cell
         .operations
         .iter()
@@ -40,11 +39,22 @@ pub fn cell_energy(
             b.inc(1);
         }
     };
-    let result = cellc::scaling::cell_energy_with(cell, grid, &tick);
+    let result = f(&tick);
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    result.map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
+    result
+}
+
+/// The energy functions of every motion of `cell` on `grid` ([`cellc::scaling::cell_energy_with`]),
+/// with a bar counting the motions when `show` and stderr is a terminal.
+pub fn cell_energy(
+    cell: &cellc::model::Cell,
+    grid: cellc::model::DpGrid,
+    show: bool,
+) -> Result<Vec<Option<cellc::scaling::EnergyCurves>>, super::CliError> {
+    with_motion_bar(cell, show, |tick| cellc::scaling::cell_energy_with(cell, grid, tick))
+        .map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
 }
 
 /// A live line on stderr for an anytime solve (hidden when stderr is not a terminal): the

@@ -7,15 +7,14 @@
 
 use std::path::PathBuf;
 
-use super::diagnose::Diagnose;
 use super::out;
 use super::outdir::OutDir;
 use super::{CliError, CmdResult};
 use cellc::milp::{HighsOption, SolveError, SolveOptions};
-use cellc::model::{Cell, CycleBound, OperationKind, Scaling};
+use cellc::model::{Cell, CycleBound, Scaling};
 use cellc::report::{gantt, json, table};
-use cellc::schedule::{self, Inputs, MotionCurves, Schedule, ScheduleError, ScheduleOptions};
-use cellc::span::Span;
+use cellc::pipeline::{self, PipelineError, SolveRequest};
+use cellc::schedule::{Schedule, ScheduleOptions};
 
 /// Scaling strategy on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -116,44 +115,6 @@ pub fn parse_gap(text: &str) -> Result<f64, String> {
         _ => Err(format!(
             "`{text}` is not a relative gap ≥ 0 (0.0001 = 0.01 %)"
         )),
-    }
-}
-
-/// The time the solver may still use over a run, from the first solve: `time_limit` is a
-/// whole-run budget, not one per solve.
-#[derive(Debug, Clone, Copy)]
-pub struct Budget {
-    limit: Option<f64>,
-    start: std::time::Instant,
-}
-
-impl Budget {
-    /// Starts the clock for the limit of `opts`.
-    pub fn start(opts: &ScheduleOptions) -> Budget {
-        Budget {
-            limit: opts.solver.time_limit,
-            start: std::time::Instant::now(),
-        }
-    }
-
-    /// `e` naming the whole run's limit (not what was left of it for one solve).
-    pub fn whole(&self, e: ScheduleError) -> ScheduleError {
-        match e {
-            ScheduleError::NoSolution { limit, .. } => ScheduleError::NoSolution {
-                limit,
-                time_limit: self.limit,
-            },
-            e => e,
-        }
-    }
-
-    /// `opts` with the time that is left as its time limit.
-    pub fn left(&self, opts: &ScheduleOptions) -> ScheduleOptions {
-        let mut o = opts.clone();
-        o.solver.time_limit = self
-            .limit
-            .map(|l| (l - self.start.elapsed().as_secs_f64()).max(0.0));
-        o
     }
 }
 
@@ -298,209 +259,74 @@ fn parse_segments(text: &str) -> Result<usize, String> {
     }
 }
 
-/// Parses a cycle bound: `95s`, `95 s`, `1500ms`, `2min`, `110%min`, `110% min`, `110%`.
+/// Parses a cycle bound ([`CycleBound::parse`]); a bad one is a usage error.
 pub fn parse_cycle(text: &str) -> Result<CycleBound, CliError> {
-    let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    let bad = || {
-        CliError::Usage(format!(
-            "invalid cycle bound `{text}`: write seconds (`95s`, `1500ms`, `2min`) or a \
-             percentage of the minimum (`110%min`)"
-        ))
-    };
-    let span = Span::default();
-    if let Some(pos) = t.find('%') {
-        let (num, rest) = t.split_at(pos);
-        let rest = &rest[1..];
-        let rest = rest.strip_prefix("of").unwrap_or(rest);
-        if !(rest.is_empty() || rest == "min" || rest == "minimum") {
-            return Err(bad());
-        }
-        let v: f64 = num.parse().map_err(|_| bad())?;
-        if v.is_nan() || v <= 0.0 || !v.is_finite() {
-            return Err(bad());
-        }
-        return Ok(CycleBound::RelativeToMinimum {
-            ratio: v / 100.0,
-            span,
-        });
-    }
-    let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
-        (n, 1e-3)
-    } else if let Some(n) = t.strip_suffix("min") {
-        (n, 60.0)
-    } else if let Some(n) = t.strip_suffix('s') {
-        (n, 1.0)
-    } else {
-        (t.as_str(), 1.0)
-    };
-    let v: f64 = num.parse().map_err(|_| bad())?;
-    if v.is_nan() || v <= 0.0 || !v.is_finite() {
-        return Err(bad());
-    }
-    if v * scale > cellc::model::MAX_CYCLE {
-        return Err(CliError::Usage(format!(
-            "cycle bound `{text}` is too long: it must be {} ({})",
-            cellc::model::MAX_CYCLE_TEXT,
-            cellc::model::MAX_CYCLE_WHY
-        )));
-    }
-    Ok(CycleBound::Absolute {
-        seconds: v * scale,
-        span,
-    })
+    CycleBound::parse(text).map_err(CliError::Usage)
 }
 
-/// The energy curves of the cell's motion operations from the DP (`scaling::cell_energy`, in
-/// parallel, progress on stderr), the scheduler's [`MotionCurves`]; cells whose operations
-/// all have given energy functions or are `hold` steps need no DP.
-pub fn motion_curves(cell: &Cell) -> Result<Vec<Option<MotionCurves>>, CliError> {
-    if !cell
-        .operations
-        .iter()
-        .any(|o| matches!(o.kind, OperationKind::Move(_)))
-    {
-        return Ok(vec![None; cell.operations.len()]);
-    }
-    super::progress::cell_energy(cell, cell.settings.dp, true)
-}
-
-/// Writes one trajectory CSV per motion operation, traced at its scheduled duration with the
-/// schedule's scaling (`linear` at T0 for `none`, the time-optimal motion).
+/// Writes one trajectory CSV per motion operation ([`pipeline::scheduled_motions`]).
 pub fn write_trajectories(
     dir: &mut OutDir,
     cell: &Cell,
     s: &Schedule,
     scaling: Scaling,
 ) -> Result<usize, CliError> {
-    use cellc::scaling::{OperationScaling, trace};
-    let mut written = 0;
-    for r in &s.ops {
-        let Some(op) = cell.operations.get(r.op.0) else {
-            continue;
-        };
-        if !matches!(op.kind, OperationKind::Move(_)) {
-            continue;
-        }
-        let sc = OperationScaling::new(cell, r.op, cell.settings.dp)
-            .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, r.op)]))?;
-        let (t0, max) = (sc.t0(), sc.max_duration());
-        let (strategy, d) = match scaling {
-            Scaling::Dynamic => (trace::Strategy::Dynamic, r.duration.clamp(t0, max)),
-            Scaling::Linear => (trace::Strategy::Linear, r.duration.clamp(t0, max)),
-            Scaling::None => (trace::Strategy::Linear, t0),
-        };
-        super::trajectory::check_samples(&op.qualified_name(), d, cell.settings.controller_period)?;
-        let traced = trace::trace(&sc, d, strategy, cell.settings.controller_period)
-            .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, r.op)]))?;
+    let motions =
+        pipeline::scheduled_motions(cell, s, scaling).map_err(|e| solve_err(cell, &e))?;
+    for (op, table) in &motions {
+        let name = cell.op(*op).qualified_name();
         dir.write(
-            &cellc::milp::bounded_name(format!("trajectory-{}.csv", op.qualified_name())),
-            cellc::trajectory::export::to_csv(&traced.table).as_bytes(),
+            &cellc::milp::bounded_name(format!("trajectory-{name}.csv")),
+            cellc::trajectory::export::to_csv(table).as_bytes(),
         )?;
-        written += 1;
     }
-    Ok(written)
+    Ok(motions.len())
 }
 
-/// Inputs for `scaling`, errors rendered against the cell.
-pub fn inputs(
-    cell: &Cell,
-    curves: &[Option<MotionCurves>],
-    scaling: Scaling,
-) -> Result<Inputs, CliError> {
-    Inputs::from_cell(cell, curves, scaling).map_err(|e| sched_err(cell, &e))
+/// A pipeline error as rendered diagnostics, or [`CliError::Interrupted`] when a signal
+/// stopped the solve before it found a schedule.
+pub fn solve_err(cell: &Cell, e: &PipelineError) -> CliError {
+    match (super::signal::received(), e) {
+        (Some(sig), PipelineError::Schedule(_)) => CliError::Interrupted(sig, false),
+        (_, PipelineError::CycleTooLong { .. }) => CliError::Usage(e.to_string()),
+        _ => CliError::diagnostics(&cell.sources, &e.diagnostics(cell)),
+    }
 }
 
-/// A scheduling error as rendered diagnostics.
-pub fn sched_err(cell: &Cell, e: &ScheduleError) -> CliError {
-    CliError::diagnostics(&cell.sources, &[e.to_diagnostic(cell)])
-}
-
-/// Everything `solve` computes.
+/// Everything `solve` computes: the cell and the pipeline's result.
 pub struct Solved {
     /// The cell.
     pub cell: Cell,
-    /// Scaling used.
-    pub scaling: Scaling,
-    /// The schedule.
-    pub schedule: Schedule,
-    /// Without scaling at the same bound (when scaling is not `none` and it solved).
-    pub baseline: Option<Schedule>,
+    /// The schedule, the baseline and the scaling.
+    pub solved: pipeline::Solved,
 }
 
-/// Loads, solves and solves the baseline, the solves within one time budget. Interrupted
-/// (SIGINT, SIGTERM) during a solve, it keeps the best schedule found; the baseline is then
-/// skipped.
+/// Loads and solves the file ([`pipeline::solve_cell`]), with a bar counting the energy
+/// functions on a terminal. Interrupted (SIGINT, SIGTERM) during a solve, it keeps the best
+/// schedule found; the baseline is then skipped.
 pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
     let cell = super::load_cell(&args.file)?;
-    let scaling = args.scaling.map_or(cell.settings.scaling, Scaling::from);
-    let bound = match &args.cycle {
-        Some(t) => Some(parse_cycle(t)?),
-        None => cell.settings.cycle,
+    let req = SolveRequest {
+        scaling: args.scaling.map(Scaling::from),
+        cycle: args.cycle.as_deref().map(parse_cycle).transpose()?,
+        options: args.solver.options(&cell)?,
     };
-    let opts = args.solver.options(&cell)?;
-    let curves = motion_curves(&cell)?;
-    let inp = inputs(&cell, &curves, scaling)?;
-    let budget = Budget::start(&opts);
-    let mc = schedule::min_cycle(&cell, &inp, &budget.left(&opts))
-        .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
-    let seconds = schedule::compile::bound_seconds(bound, mc.seconds);
-    if let Some(text) = args
-        .cycle
-        .as_deref()
-        .filter(|_| seconds > cellc::model::MAX_CYCLE)
-    {
-        return Err(CliError::Usage(format!(
+    let solved = super::progress::with_motion_bar(&cell, true, |tick| {
+        pipeline::solve_cell(&cell, &req, tick)
+    })
+    .map_err(|e| match (&e, args.cycle.as_deref()) {
+        (PipelineError::CycleTooLong { seconds }, Some(text)) => CliError::Usage(format!(
             "cycle bound `{text}` is {seconds:.3e} s, too long: it must be {}",
             cellc::model::MAX_CYCLE_TEXT
-        )));
-    }
-    let energy = || schedule::solve_at(&cell, &inp, seconds, &mc, &budget.left(&opts));
-    let (sched, baseline) = if scaling == Scaling::None {
-        (energy(), None)
-    } else {
-        let inp0 = inputs(&cell, &curves, Scaling::None)?;
-        let base = || schedule::solve_at(&cell, &inp0, seconds, &mc, &budget.left(&opts)).ok();
-        if opts.solver.threads == Some(1) {
-            let sched = energy();
-            let skip = sched.is_err() || super::signal::received().is_some();
-            (sched, if skip { None } else { base() })
-        } else {
-            pool(&opts)?.join(energy, base)
-        }
-    };
-    let sched = sched.map_err(|e| solve_err(&cell, &budget.whole(e)))?;
-    // Interrupted, the baseline is left out (it stopped too, at whatever it had).
-    let baseline = baseline.filter(|_| super::signal::received().is_none());
-    Ok(Solved {
-        cell,
-        scaling,
-        schedule: sched,
-        baseline,
-    })
-}
-
-/// A pool of the worker threads of `opts` ([`SolveOptions::threads`]; `None`: one per core)
-/// for solves side by side; each HiGHS solve in it runs on one thread, so the results do not
-/// depend on the count.
-pub fn pool(opts: &ScheduleOptions) -> Result<rayon::ThreadPool, CliError> {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.solver.threads.unwrap_or(0))
-        .build()
-        .map_err(|e| CliError::message(format!("cannot start worker threads: {e}")))
-}
-
-/// A scheduling error, or [`CliError::Interrupted`] when a signal stopped the solve before it
-/// found a schedule.
-pub fn solve_err(cell: &Cell, e: &ScheduleError) -> CliError {
-    match super::signal::received() {
-        Some(sig) => CliError::Interrupted(sig, false),
-        None => sched_err(cell, e),
-    }
+        )),
+        _ => solve_err(&cell, &e),
+    })?;
+    Ok(Solved { cell, solved })
 }
 
 /// The files of `--out DIR`: results.json, model.lp, gantt.svg, the trajectories.
 fn write_out(dir: &mut OutDir, s: &Solved, json_text: &str) -> CmdResult {
-    let (cell, sched) = (&s.cell, &s.schedule);
+    let (cell, sched) = (&s.cell, &s.solved.schedule);
     dir.write("results.json", json_text.as_bytes())?;
     dir.write("model.lp", sched.compiled.problem.to_lp().as_bytes())?;
     let start: Vec<f64> = sched.ops.iter().map(|o| o.start).collect();
@@ -508,14 +334,14 @@ fn write_out(dir: &mut OutDir, s: &Solved, json_text: &str) -> CmdResult {
     let title = format!(
         "{}: scaling {}, cycle {:.3} s (bound {:.3} s), {:.1} J",
         cell.name,
-        s.scaling.name(),
+        s.solved.scaling.name(),
         sched.cycle,
         sched.bound,
         sched.check.energy.total
     );
     let svg = gantt::gantt_svg(cell, &start, &dur, sched.cycle, sched.bound, &title);
     dir.write("gantt.svg", svg.as_bytes())?;
-    write_trajectories(dir, cell, sched, s.scaling)?;
+    write_trajectories(dir, cell, sched, s.solved.scaling)?;
     Ok(())
 }
 
@@ -529,8 +355,8 @@ pub fn run(args: &Args) -> CmdResult {
     let mut dir = args.out.as_deref().map(OutDir::prepare).transpose()?;
     let solving = super::signal::Solving::start();
     let s = solve_file(args)?;
-    let (cell, sched) = (&s.cell, &s.schedule);
-    let doc = json::results(cell, sched, s.scaling, s.baseline.as_ref());
+    let (cell, sched) = (&s.cell, &s.solved.schedule);
+    let doc = s.solved.results(cell);
     let text = json::to_text(&doc);
     let signal = super::signal::received();
     if let Some(mut d) = dir.take() {
@@ -550,8 +376,8 @@ pub fn run(args: &Args) -> CmdResult {
         out::print(&table::schedule_table(
             cell,
             sched,
-            s.scaling,
-            s.baseline.as_ref(),
+            s.solved.scaling,
+            s.solved.baseline.as_ref(),
         ))?;
         if let Some(path) = &args.out {
             out::println(&format!(

@@ -10,11 +10,12 @@ use std::path::PathBuf;
 
 use super::out;
 use super::outdir::OutDir;
-use super::solve::{Budget, SolverArgs, inputs, motion_curves, pool, sched_err, solve_err};
+use super::solve::{SolverArgs, solve_err};
 use super::{CliError, CmdResult};
-use cellc::report::json::{self, SweepStatus};
-use cellc::report::sweep::{self, Point, SCALINGS};
-use cellc::schedule::{self, MinCycle};
+use cellc::pipeline;
+use cellc::report::json;
+use cellc::report::sweep::{self, Point};
+use cellc::schedule::MinCycle;
 
 /// Arguments of `cellc sweep`.
 #[derive(Debug, clap::Args)]
@@ -74,16 +75,8 @@ pub fn point_count(from: f64, to: f64, step: f64) -> Result<usize, CliError> {
     Ok(n as usize)
 }
 
-/// Energy of the process steps (`hold` operations) among a schedule's per-operation energies.
-fn process_energy(cell: &cellc::model::Cell, per_op: &[f64]) -> f64 {
-    (cell.operations.iter().zip(per_op))
-        .filter(|(o, _)| matches!(o.kind, cellc::model::OperationKind::Hold { .. }))
-        .map(|(_, e)| e)
-        .sum()
-}
-
-/// Runs the sweep and returns the minimum cycle time and the points (those solved before a
-/// signal, when one came: see [`super::signal::received`]).
+/// Runs the sweep ([`pipeline::sweep`]) and returns the minimum cycle time and the points
+/// (those solved before a signal, when one came: see [`super::signal::received`]).
 pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), CliError> {
     let (from, to, step) = (
         percent(&args.from)?,
@@ -92,79 +85,19 @@ pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), 
     );
     let n = point_count(from, to, step)?;
     let cell = super::load_cell(&args.file)?;
-    let opts = args.solver.options(&cell)?;
-    let curves = motion_curves(&cell)?;
-    let inps = SCALINGS
-        .iter()
-        .map(|&s| inputs(&cell, &curves, s))
-        .collect::<Result<Vec<_>, _>>()?;
-    let budget = Budget::start(&opts);
-    let mc = schedule::min_cycle(&cell, &inps[0], &budget.left(&opts))
-        .map_err(|e| solve_err(&cell, &budget.whole(e)))?;
+    let req = pipeline::SweepRequest {
+        from,
+        step,
+        points: n,
+        options: args.solver.options(&cell)?,
+    };
     let bar = indicatif::ProgressBar::new((n * 3) as u64);
-    // The bounds side by side on the worker threads, collected in order: each solve is
-    // independent and deterministic, so the points do not depend on the thread count.
-    let solve_point = |k: usize| -> Result<Option<Point>, CliError> {
-        if super::signal::received().is_some() {
-            return Ok(None);
-        }
-        let ratio = from + step * k as f64;
-        let bound = ratio * mc.seconds;
-        let mut energy = [None; 3];
-        let mut process = [None; 3];
-        let mut status = [SweepStatus::Infeasible; 3];
-        for (j, inp) in inps.iter().enumerate() {
-            match schedule::solve_at(&cell, inp, bound, &mc, &budget.left(&opts)) {
-                Ok(s) => {
-                    energy[j] = Some(s.check.energy.total);
-                    process[j] = Some(process_energy(&cell, &s.check.energy.per_op));
-                    status[j] = if s.check.ok() {
-                        SweepStatus::Solved(s.status)
-                    } else {
-                        SweepStatus::CheckFailed
-                    };
-                }
-                Err(schedule::ScheduleError::BelowMinimum { .. }) => {
-                    status[j] = SweepStatus::Infeasible
-                }
-                Err(_) if super::signal::received().is_some() => return Ok(None),
-                Err(e) => return Err(sched_err(&cell, &budget.whole(e))),
-            }
-            bar.inc(1);
-        }
-        Ok(Some(Point {
-            ratio,
-            bound,
-            energy,
-            process,
-            status,
-        }))
-    };
-    let solved: Vec<Result<Option<Point>, CliError>> = if opts.solver.threads == Some(1) {
-        let mut v = Vec::with_capacity(n);
-        for k in 0..n {
-            let p = solve_point(k);
-            let stop = !matches!(p, Ok(Some(_)));
-            v.push(p);
-            if stop {
-                break;
-            }
-        }
-        v
-    } else {
-        use rayon::prelude::*;
-        pool(&opts)?.install(|| (0..n).into_par_iter().map(solve_point).collect())
-    };
-    // Up to the first bound a signal stopped (the points before it are whole); the first
-    // error in bound order.
-    let mut points = Vec::with_capacity(n);
-    for p in solved {
-        match p? {
-            Some(p) => points.push(p),
-            None => break,
-        }
-    }
+    let tick = || bar.inc(1);
+    let result = super::progress::with_motion_bar(&cell, true, |motion| {
+        pipeline::sweep(&cell, &req, motion, &tick)
+    });
     bar.finish_and_clear();
+    let (mc, points) = result.map_err(|e| solve_err(&cell, &e))?;
     Ok((cell, mc, points))
 }
 

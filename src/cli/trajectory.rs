@@ -13,8 +13,8 @@ use std::path::PathBuf;
 
 use super::out;
 use super::{CliError, CmdResult};
-use cellc::dynamics::RobotModel;
-use cellc::trajectory::{self, export};
+use cellc::pipeline::{self, Motion, MotionRequest, MotionScaling, PipelineError};
+use cellc::trajectory::export;
 
 /// Arguments of `cellc trajectory`.
 #[derive(Debug, clap::Args)]
@@ -92,20 +92,6 @@ pub fn parse_rate(text: &str) -> Result<f64, String> {
     Ok(p)
 }
 
-/// Checks that a trajectory of `duration` sampled every `period` has at most
-/// [`cellc::lower::MAX_SAMPLES`] samples.
-pub fn check_samples(name: &str, duration: f64, period: f64) -> Result<(), CliError> {
-    let n = duration / period;
-    if n.is_finite() && n <= cellc::lower::MAX_SAMPLES {
-        return Ok(());
-    }
-    Err(CliError::message(format!(
-        "{name}: {duration:.6e} s sampled every {period} s is {n:.3e} samples; at most {:e} \
-         are written (use a longer controller_period or --rate)",
-        cellc::lower::MAX_SAMPLES
-    )))
-}
-
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
     if let Some(p) = &args.output {
@@ -129,66 +115,78 @@ pub fn run(args: &Args) -> CmdResult {
     };
     let op = super::find_op(&cell, &args.op)?;
     let operation = cell.op(op);
-    let robot_decl = cell.robot(operation.robot);
-    let robot = RobotModel::from_robot(robot_decl).map_err(|e| {
-        CliError::diagnostics(
-            &cell.sources,
-            &[cellc::diagnostic::Diagnostic::error(
-                e.to_string(),
-                robot_decl.span,
-            )],
-        )
-    })?;
-    let reference = trajectory::reference(&cell, op, &robot)
-        .map_err(|e| CliError::diagnostics(&cell.sources, &[e.diagnostic(&cell, op)]))?;
-
-    // The time-optimal trajectory at the controller rate. (Scaling stage: `--duration` and
-    // `--scaling` replace `motion` and `duration` here with a traced energy-optimal trajectory;
-    // everything below is shared.)
-    if args.duration.is_none() {
-        check_samples(&operation.qualified_name(), reference.t0, period)?;
-    }
-    let (motion, duration, label) = match &args.duration {
-        None => (
-            export::sample(&reference, period),
-            reference.t0,
-            "time-optimal, T0".to_string(),
-        ),
-        Some(d) => super::energy::scaled_motion(
-            &cell,
-            op,
-            &robot,
-            &reference,
-            d,
-            args.scaling,
-            &args.grid,
-            period,
-        )?,
+    let req = MotionRequest {
+        duration: (args.duration.as_deref())
+            .map(parse_period)
+            .transpose()
+            .map_err(CliError::Usage)?,
+        scaling: match args.scaling {
+            super::energy::ScalingArg::Dynamic => MotionScaling::Dynamic,
+            super::energy::ScalingArg::Linear => MotionScaling::Linear,
+            super::energy::ScalingArg::Exact => MotionScaling::Exact,
+        },
+        method: Some(args.grid.method(cell.settings.energy_method)),
+        period: Some(period),
+        grid: Some(args.grid.apply(cell.settings.dp)?),
     };
-
-    let table = export::evaluate(&robot, motion, cell.settings.regeneration);
+    let m = pipeline::motion(&cell, op, &req).map_err(|e| match e {
+        PipelineError::TooManySamples { .. } | PipelineError::Exact { .. } => {
+            CliError::message(e.to_string())
+        }
+        e => CliError::diagnostics(&cell.sources, &e.diagnostics(&cell)),
+    })?;
+    if let Some(predicted) = m.predicted {
+        out::println(&energy_line(&m, predicted))?;
+    }
+    let table = &m.table;
     if let Some(path) = &args.output {
-        cellc::report::write_atomic(path, export::to_csv(&table).as_bytes())
+        cellc::report::write_atomic(path, export::to_csv(table).as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     if args.duration.is_none() {
         out::println(&format!(
-            "{}: T0 = {duration:.4} s (time-optimal), {} samples every {:.3} ms",
+            "{}: T0 = {:.4} s (time-optimal), {} samples every {:.3} ms",
             operation.qualified_name(),
+            m.duration,
             table.motion.t.len(),
             period * 1e3
         ))?;
     } else {
         out::println(&format!(
-            "{}: {label}, {} samples every {:.3} ms",
+            "{}: {}, {} samples every {:.3} ms",
             operation.qualified_name(),
+            m.label,
             table.motion.t.len(),
             period * 1e3
         ))?;
     }
-    out::print(&export::summary(&robot, &table))?;
+    out::print(&export::summary(&m.robot, table))?;
     if let Some(path) = &args.plot {
-        super::energy::write_power_plot(path, &operation.qualified_name(), &table)?;
+        super::energy::write_power_plot(path, &operation.qualified_name(), table)?;
     }
     Ok(())
+}
+
+/// The line comparing the method's energy with the one recomputed from the samples.
+fn energy_line(m: &Motion, predicted: f64) -> String {
+    let rel = m.rel_diff;
+    let (kind, _) = m.label.split_once(',').unwrap_or((m.label.as_str(), ""));
+    match m.exact {
+        None => format!(
+            "{kind} to {:.4} s ({:.4} x T0): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %)",
+            m.duration,
+            m.duration / m.t0,
+            predicted,
+            m.energy,
+            100.0 * rel
+        ),
+        Some((motion, bound, slope)) => format!(
+            "{kind} to {:.4} s ({:.4} x T0; motion {motion:.4} s): energy {:.3} J predicted, {:.3} J recomputed from the samples ({:+.2} %), lower bound {bound:.3} J, dE/dt_f {slope:.3} J/s",
+            m.duration,
+            m.duration / m.t0,
+            predicted,
+            m.energy,
+            100.0 * rel
+        ),
+    }
 }

@@ -638,3 +638,26 @@ pub fn cell_energy_with(
         .map(|(i, r)| r.map_err(|e| (OpId(i), e)))
         .collect()
 }
+
+impl ScalingError {
+    /// The error as a diagnostic at the operation `op` of `cell` (at its robot for errors of the
+    /// robot model): these errors carry no span, so they are placed here against the cell.
+    pub fn diagnostic(&self, cell: &Cell, op: OpId) -> crate::diagnostic::Diagnostic {
+        let operation = cell.operations.get(op.0);
+        let name = operation.map_or_else(|| format!("#{}", op.0), |o| o.qualified_name());
+        match self {
+            ScalingError::Trajectory(e) => e.diagnostic(cell, op),
+            ScalingError::Dynamics(e) => {
+                let span = operation
+                    .and_then(|o| cell.robots.get(o.robot.0))
+                    .map(|r| r.span)
+                    .unwrap_or_default();
+                crate::diagnostic::Diagnostic::error(e.to_string(), span)
+            }
+            other => crate::diagnostic::Diagnostic::error(
+                format!("energy function of `{name}`: {other}"),
+                operation.map(|o| o.span).unwrap_or_default(),
+            ),
+        }
+    }
+}
