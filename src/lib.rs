@@ -35,8 +35,8 @@ pub mod input;
 pub mod lower;
 pub mod milp;
 pub mod model;
-pub mod pipeline;
 pub(crate) mod numcsv;
+pub mod pipeline;
 pub mod report;
 pub mod scaling;
 pub mod schedule;
@@ -44,3 +44,46 @@ pub mod span;
 pub mod syntax;
 pub mod trajectory;
 pub mod units;
+
+// The facade: what a program needs, at the crate root (docs/api.md shows a whole program).
+
+// Loading a cell, with diagnostics.
+pub use diagnostic::{Diagnostic, Severity, render as render_diagnostics};
+pub use format::format as format_cell;
+pub use lower::{
+    AnyCell, Failed as LoadError, Warning, load_any, load_any_str, load_file, load_str,
+};
+pub use span::{FileId, Location, SourceMap, Span};
+
+// The model.
+pub use model::cyclic::CyclicCell;
+pub use model::{
+    Cell, CycleBound, DpGrid, EnergyMethod, OpId, Operation, OperationKind, Regeneration, Robot,
+    RobotId, Scaling,
+};
+
+// Energy functions and trajectories.
+pub use dynamics::{DynamicsError, RobotModel};
+pub use pipeline::{
+    Motion, MotionRequest, MotionScaling, check_samples, energy_function, motion, scheduled_motions,
+};
+pub use scaling::{EnergyCurves, OperationScaling, ScalingError, interp_at};
+pub use trajectory::export::{Sampled, Table};
+
+// Scheduling: compile, solve, check.
+pub use milp::{Interrupt, Limit, Problem, SolveOptions, SolveStatus};
+pub use pipeline::{
+    CompileRequest, PipelineError, SolveRequest, Solved, SweepRequest, compile_cell, solve_cell,
+    sweep,
+};
+pub use schedule::{CheckReport, Compiled, Schedule, ScheduleError, ScheduleOptions, check};
+
+// Typed results.
+pub use report::benchmark::{Doc as BenchmarkDoc, Row as BenchmarkRow};
+pub use report::energy::EnergyDoc;
+pub use report::json::{Num, Results, Sweep, to_text as to_json};
+
+// The benchmark datasets.
+pub use import::{Dataset, ImportError, parse_dataset};
+pub use pipeline::solve_instance;
+pub use schedule::cyclic::{CyclicOptions, CyclicResult};

@@ -19,9 +19,11 @@
 use std::time::Instant;
 
 use crate::diagnostic::Diagnostic;
-use crate::import::Dataset;
 use crate::dynamics::RobotModel;
-use crate::model::{Cell, CycleBound, DpGrid, EnergyMethod, OpId, OperationKind, Regeneration, Scaling};
+use crate::import::Dataset;
+use crate::model::{
+    Cell, CycleBound, DpGrid, EnergyMethod, OpId, OperationKind, Regeneration, Scaling,
+};
 use crate::report::benchmark::{self, Row};
 use crate::report::json::{self, Results, SweepStatus};
 use crate::report::sweep::{Point, SCALINGS};
@@ -57,7 +59,10 @@ pub enum PipelineError {
         error: ExactError,
     },
     /// The cycle bound, relative to the minimum, is too long.
-    #[error("cycle bound is {seconds:.3e} s, too long: it must be {}", crate::model::MAX_CYCLE_TEXT)]
+    #[error(
+        "cycle bound is {seconds:.3e} s, too long: it must be {}",
+        crate::model::MAX_CYCLE_TEXT
+    )]
     CycleTooLong {
         /// The bound, s.
         seconds: f64,
@@ -351,8 +356,8 @@ pub fn motion(cell: &Cell, op: OpId, req: &MotionRequest) -> Result<Motion, Pipe
     let err = |error| PipelineError::Energy { op, error };
     let robot = RobotModel::from_robot(cell.robot(cell.op(op).robot))
         .map_err(|e| err(ScalingError::Dynamics(e)))?;
-    let reference =
-        crate::trajectory::reference(cell, op, &robot).map_err(|e| err(ScalingError::Trajectory(e)))?;
+    let reference = crate::trajectory::reference(cell, op, &robot)
+        .map_err(|e| err(ScalingError::Trajectory(e)))?;
     let t0 = reference.t0;
     let Some(d) = req.duration else {
         check_samples(&name, t0, period)?;
@@ -479,7 +484,8 @@ pub fn sweep(
         .map(|&s| Inputs::from_cell(cell, &curves, s).map_err(PipelineError::Schedule))
         .collect::<Result<Vec<_>, _>>()?;
     let budget = Budget::start(opts);
-    let mc = schedule::min_cycle(cell, &inps[0], &budget.left(opts)).map_err(|e| budget.whole(e))?;
+    let mc =
+        schedule::min_cycle(cell, &inps[0], &budget.left(opts)).map_err(|e| budget.whole(e))?;
     let interrupted = || (opts.solver.interrupt.as_ref()).is_some_and(|i| i.is_requested());
     let solve_point = |k: usize| -> Result<Option<Point>, PipelineError> {
         if interrupted() {

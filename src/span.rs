@@ -57,6 +57,17 @@ pub struct SourceFile {
     pub text: String,
 }
 
+/// A place in a source file as a reader names it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Location {
+    /// The file's name as written.
+    pub file: String,
+    /// Line, 1-based.
+    pub line: usize,
+    /// Column in characters, 1-based.
+    pub column: usize,
+}
+
 /// Every source file of a cell, in the order they were loaded.
 #[derive(Debug, Clone, Default)]
 pub struct SourceMap {
@@ -84,6 +95,20 @@ impl SourceMap {
     /// The file with the given id, if any.
     pub fn get(&self, id: FileId) -> Option<&SourceFile> {
         self.files.get(id.0 as usize)
+    }
+
+    /// Where `span` starts, as the rendered diagnostics write it: the file's name, and the
+    /// 1-based line and column (in characters). `None` for a span outside every file.
+    pub fn location(&self, span: Span) -> Option<Location> {
+        let file = self.get(span.file)?;
+        let start = (span.start as usize).min(file.text.len());
+        let before = file.text.get(..start)?;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        Some(Location {
+            file: file.name.clone(),
+            line: before.matches('\n').count() + 1,
+            column: before[line_start..].chars().count() + 1,
+        })
     }
 
     /// The directory that relative paths written in `id` resolve against.

@@ -593,7 +593,11 @@ fn energy_method_from_the_cell_and_the_command_line() {
                 .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
                 .collect()
         };
-        (o["t0_s"].as_f64().expect("t0"), v("durations_s"), v("dynamic_J"))
+        (
+            o["t0_s"].as_f64().expect("t0"),
+            v("durations_s"),
+            v("dynamic_J"),
+        )
     };
     let (t0, ts, es) = curve(&default);
     let tf = 1.1 * t0;

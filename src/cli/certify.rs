@@ -6,13 +6,13 @@
 //! certified gap, dE/dt_f and the motion's own duration — at the breakpoints the scheduler's
 //! piecewise-linear approximation uses and at every `--at` duration.
 
-use std::fmt::Write as _;
 use super::out;
 use super::{CliError, CmdResult};
 use cellc::model::{Cell, OpId};
 use cellc::scaling::exact::{ExactOptions, ExactSolution};
 use cellc::scaling::{self, OperationScaling};
 use cellc::schedule::pwl;
+use std::fmt::Write as _;
 
 /// One row of the report.
 #[derive(Debug, Clone)]

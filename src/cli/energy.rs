@@ -6,13 +6,13 @@
 //! (`op,t_f,dynamic,linear,none`) or JSON (`report::energy::EnergyDoc`); with `--plot`, an SVG
 //! chart per operation.
 
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
 use super::out;
 use super::{CliError, CmdResult};
 use cellc::model::{DpGrid, EnergyMethod, OpId};
 use cellc::report::plot::{Dash, LineChart, Series};
 use cellc::scaling::{self, EnergyCurves};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 /// DP grid overrides shared by `energy`, `study` and `trajectory --duration`.
 #[derive(Debug, Clone, Default, clap::Args)]

@@ -255,7 +255,8 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
             if r.energy_j.rounded().is_none() {
                 Some(format!(
                     "instance {}: no schedule ({})",
-                    r.instance, r.status.as_str()
+                    r.instance,
+                    r.status.as_str()
                 ))
             } else if !r.violations.is_empty() {
                 Some(format!(

@@ -8,12 +8,12 @@
 //! SVG of total motor power against time, one line per factor; with `--csv`, the profiles as
 //! `factor,t,p_total` rows instead of the table.
 
-use std::fmt::Write as _;
-use std::path::PathBuf;
 use super::energy::{GridArgs, ScalingArg};
 use super::{CliError, CmdResult};
 use cellc::report::plot::{Dash, LineChart, Series};
 use cellc::scaling::{self, trace::Strategy};
+use std::fmt::Write as _;
+use std::path::PathBuf;
 
 /// Arguments of `cellc profiles`.
 #[derive(Debug, clap::Args)]

@@ -53,8 +53,10 @@ pub fn cell_energy(
     grid: cellc::model::DpGrid,
     show: bool,
 ) -> Result<Vec<Option<cellc::scaling::EnergyCurves>>, super::CliError> {
-    with_motion_bar(cell, show, |tick| cellc::scaling::cell_energy_with(cell, grid, tick))
-        .map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
+    with_motion_bar(cell, show, |tick| {
+        cellc::scaling::cell_energy_with(cell, grid, tick)
+    })
+    .map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
 }
 
 /// A live line on stderr for an anytime solve (hidden when stderr is not a terminal): the

@@ -10,10 +10,10 @@ use std::path::PathBuf;
 use super::out;
 use super::outdir::OutDir;
 use super::{CliError, CmdResult};
-use cellc::milp::{HighsOption, SolveError, SolveOptions};
+use cellc::milp::{HighsOption, SolveError};
 use cellc::model::{Cell, CycleBound, Scaling};
-use cellc::report::{gantt, json, table};
 use cellc::pipeline::{self, PipelineError, SolveRequest};
+use cellc::report::{gantt, json, table};
 use cellc::schedule::{Schedule, ScheduleOptions};
 
 /// Scaling strategy on the command line.
@@ -122,16 +122,14 @@ impl SolverArgs {
     /// The scheduler's options: the cell's `solver` settings, overridden by the command line,
     /// with the tuning variables of the environment ([`tuning`]); every HiGHS option checked.
     pub fn options(&self, cell: &Cell) -> Result<ScheduleOptions, CliError> {
-        let s = cell.settings.solver;
-        let mut opts = ScheduleOptions::from(SolveOptions {
-            time_limit: self.time_limit.or(s.time_limit),
-            gap: self.gap.unwrap_or(s.gap),
-            threads: Threads::resolve(self.threads, s.threads),
-            seed: self.seed.unwrap_or(s.seed),
-            max_nodes: self.node_limit,
-            interrupt: Some(super::signal::interrupt()),
-            ..SolveOptions::default()
-        });
+        let mut opts = ScheduleOptions::from_cell(cell);
+        let o = &mut opts.solver;
+        o.time_limit = self.time_limit.or(o.time_limit);
+        o.gap = self.gap.unwrap_or(o.gap);
+        o.threads = Threads::resolve(self.threads, o.threads);
+        o.seed = self.seed.unwrap_or(o.seed);
+        o.max_nodes = self.node_limit;
+        o.interrupt = Some(super::signal::interrupt());
         tuning(&mut opts, |k| std::env::var_os(k))?;
         opts.solver.check().map_err(|e| {
             let SolveError::Option { name, .. } = &e;
@@ -271,8 +269,7 @@ pub fn write_trajectories(
     s: &Schedule,
     scaling: Scaling,
 ) -> Result<usize, CliError> {
-    let motions =
-        pipeline::scheduled_motions(cell, s, scaling).map_err(|e| solve_err(cell, &e))?;
+    let motions = pipeline::scheduled_motions(cell, s, scaling).map_err(|e| solve_err(cell, &e))?;
     for (op, table) in &motions {
         let name = cell.op(*op).qualified_name();
         dir.write(

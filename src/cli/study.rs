@@ -8,8 +8,6 @@
 //! largest relative error, both on 101 durations from T0 to stretch·T0. A table on stdout, CSV
 //! with `--csv`, an SVG chart with `--plot`.
 
-use std::fmt::Write as _;
-use std::path::PathBuf;
 use super::energy::GridArgs;
 use super::find_op;
 use super::out;
@@ -17,6 +15,8 @@ use super::{CliError, CmdResult};
 use cellc::model::DpGrid;
 use cellc::report::plot::{Dash, LineChart, Series};
 use cellc::scaling::{EnergyCurves, OperationScaling};
+use std::fmt::Write as _;
+use std::path::PathBuf;
 
 /// Arguments of `cellc study`.
 #[derive(Debug, clap::Args)]

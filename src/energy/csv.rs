@@ -156,4 +156,3 @@ pub fn evaluate_csv(
         span: (first, last),
     })
 }
-

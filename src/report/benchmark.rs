@@ -274,4 +274,3 @@ pub fn table(rows: &[Row], first: &[Option<f64>]) -> String {
     }
     s
 }
-

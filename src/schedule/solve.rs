@@ -49,6 +49,21 @@ impl From<SolveOptions> for ScheduleOptions {
     }
 }
 
+impl ScheduleOptions {
+    /// The options a cell's `solver { … }` settings give (time limit, gap, threads, seed),
+    /// with the default pair bounds and search: what `cellc solve` uses without flags.
+    pub fn from_cell(cell: &Cell) -> Self {
+        let s = cell.settings.solver;
+        ScheduleOptions::from(SolveOptions {
+            time_limit: s.time_limit,
+            gap: s.gap,
+            threads: s.threads,
+            seed: s.seed,
+            ..SolveOptions::default()
+        })
+    }
+}
+
 /// The result of the minimum-cycle-time solve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MinCycle {
