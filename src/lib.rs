@@ -25,35 +25,38 @@
 //! hidden from the documentation.
 #![deny(missing_docs)]
 
-pub mod catalogue;
-pub mod diagnostic;
-pub mod dynamics;
-pub mod energy;
-pub mod format;
-pub mod import;
-pub mod input;
-pub mod lower;
-pub mod milp;
+mod catalogue;
+mod diagnostic;
+mod dynamics;
+mod energy;
+mod format;
+mod import;
+mod input;
+mod lower;
+mod milp;
 pub mod model;
 pub(crate) mod numcsv;
-pub mod pipeline;
+mod pipeline;
 pub mod report;
-pub mod scaling;
-pub mod schedule;
-pub mod span;
-pub mod syntax;
-pub mod trajectory;
-pub mod units;
+mod scaling;
+mod schedule;
+mod span;
+mod syntax;
+mod trajectory;
+mod units;
 
 // The facade: what a program needs, at the crate root (docs/api.md shows a whole program).
 
 // Loading a cell, with diagnostics.
 pub use diagnostic::{Diagnostic, Severity, render as render_diagnostics};
 pub use format::format as format_cell;
+pub use input::{read as read_input, read_to_string as read_input_to_string};
 pub use lower::{
-    AnyCell, Failed as LoadError, Warning, load_any, load_any_str, load_file, load_str,
+    AnyCell, Failed as LoadError, MAX_THREADS, MIN_CONTROLLER_PERIOD, Warning, is_cyclic, load_any,
+    load_any_str, load_file, load_str,
 };
 pub use span::{FileId, Location, SourceMap, Span};
+pub use syntax::{decode, not_utf8, parse as parse_syntax, printable};
 
 // The model.
 pub use model::cyclic::CyclicCell;
@@ -62,21 +65,36 @@ pub use model::{
     RobotId, Scaling,
 };
 
-// Energy functions and trajectories.
+// Dynamics, energy functions and trajectories.
 pub use dynamics::{DynamicsError, RobotModel};
+pub use energy::{CsvError, EnergyByRegen, Evaluation, evaluate_csv};
+pub use pipeline::{
+    At, Axis, BENCH, Certified, CertifyRow, ExactPoint, FACTORS, MAX_AT_T0, Profile, StudyRow,
+    certify, profiles, study,
+};
 pub use pipeline::{
     Motion, MotionRequest, MotionScaling, check_samples, energy_function, motion, scheduled_motions,
 };
-pub use scaling::{EnergyCurves, OperationScaling, ScalingError, interp_at};
-pub use trajectory::export::{Sampled, Table};
+pub use scaling::{EnergyCurves, OperationScaling, ScalingError, cell_energy_with, interp_at};
+pub use trajectory::export::{
+    Sampled, Table, summary as trajectory_summary, to_csv as trajectory_csv,
+};
+pub use trajectory::sampled::{Rounding, rounding};
 
 // Scheduling: compile, solve, check.
-pub use milp::{Interrupt, Limit, Problem, SolveOptions, SolveStatus};
+pub use milp::{
+    HighsOption, Interrupt, Limit, LogSink, Problem, SolveError, SolveOptions, SolveStatus,
+    bounded_name,
+};
 pub use pipeline::{
     CompileRequest, PipelineError, SolveRequest, Solved, SweepRequest, compile_cell, solve_cell,
     sweep,
 };
-pub use schedule::{CheckReport, Compiled, Schedule, ScheduleError, ScheduleOptions, check};
+pub use pipeline::{Orders, orders, orders_text, shortest_durations};
+pub use schedule::cyclic::anytime::gap;
+pub use schedule::{
+    CheckReport, Compiled, MinCycle, Schedule, ScheduleError, ScheduleOptions, check,
+};
 
 // Typed results.
 pub use report::benchmark::{Doc as BenchmarkDoc, Row as BenchmarkRow};
@@ -84,6 +102,7 @@ pub use report::energy::EnergyDoc;
 pub use report::json::{Num, Results, Sweep, to_text as to_json};
 
 // The benchmark datasets.
+pub use import::write::{Origin, WriteError, as_written, differences, to_cell};
 pub use import::{Dataset, ImportError, parse_dataset};
 pub use pipeline::solve_instance;
-pub use schedule::cyclic::{CyclicOptions, CyclicResult};
+pub use schedule::cyclic::{CyclicError, CyclicOptions, CyclicResult, TracePoint};

@@ -10,7 +10,6 @@ use super::out;
 use super::solve::{ScalingArg, SolverArgs, parse_cycle, solve_err};
 use super::{CliError, CmdResult};
 use cellc::model::Scaling;
-use cellc::pipeline;
 
 /// Arguments of `cellc compile`.
 #[derive(Debug, clap::Args)]
@@ -43,14 +42,14 @@ pub fn run(args: &Args) -> CmdResult {
         super::outdir::check_file(p)?;
     }
     let cell = super::load_cell(&args.file)?;
-    let req = pipeline::CompileRequest {
+    let req = cellc::CompileRequest {
         min_cycle: args.min_cycle,
         scaling: args.scaling.map(Scaling::from),
         cycle: args.cycle.as_deref().map(parse_cycle).transpose()?,
         options: args.solver.options(&cell)?,
     };
     let c = super::progress::with_motion_bar(&cell, true, |tick| {
-        pipeline::compile_cell(&cell, &req, tick)
+        cellc::compile_cell(&cell, &req, tick)
     })
     .map_err(|e| solve_err(&cell, &e))?;
     let text = if args.mps {

@@ -12,9 +12,9 @@ use std::path::PathBuf;
 
 use super::out;
 use super::{CliError, CmdResult};
-use cellc::diagnostic::Diagnostic;
-use cellc::dynamics::RobotModel;
-use cellc::energy::evaluate_csv;
+use cellc::Diagnostic;
+use cellc::RobotModel;
+use cellc::evaluate_csv;
 use cellc::model::Regeneration;
 
 /// Arguments of `cellc dynamics`.
@@ -78,7 +78,7 @@ pub fn run(args: &Args) -> CmdResult {
             &[Diagnostic::error(e.to_string(), robot.span).with_label("this robot")],
         )
     })?;
-    let text = cellc::input::read_to_string(&args.input)
+    let text = cellc::read_input_to_string(&args.input)
         .map_err(|e| CliError::message(format!("cannot read `{}`: {e}", args.input.display())))?;
     let regen = cell.settings.regeneration;
     let eval = evaluate_csv(&model, &text, regen)

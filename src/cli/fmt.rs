@@ -5,7 +5,7 @@
 
 use super::out;
 use super::{CliError, CmdResult};
-use cellc::span::SourceMap;
+use cellc::SourceMap;
 
 /// Arguments of `cellc fmt`.
 #[derive(Debug, clap::Args)]
@@ -20,23 +20,19 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
     let written = args.file.to_string_lossy().into_owned();
-    let bytes = cellc::input::read(&args.file)
+    let bytes = cellc::read_input(&args.file)
         .map_err(|e| CliError::message(format!("cannot read `{written}`: {e}")))?;
-    let (text, bad) = cellc::syntax::decode(&bytes);
+    let (text, bad) = cellc::decode(&bytes);
     let mut sources = SourceMap::default();
-    let id = sources.add(
-        written.clone(),
-        args.file.clone(),
-        cellc::syntax::printable(&text),
-    );
+    let id = sources.add(written.clone(), args.file.clone(), cellc::printable(&text));
     if let Some(offset) = bad {
         return Err(CliError::diagnostics(
             &sources,
-            &[cellc::syntax::not_utf8(id, offset)],
+            &[cellc::not_utf8(id, offset)],
         ));
     }
     let formatted =
-        cellc::format::format(&text, id).map_err(|d| CliError::diagnostics(&sources, &[*d]))?;
+        cellc::format_cell(&text, id).map_err(|d| CliError::diagnostics(&sources, &[*d]))?;
     if args.check {
         if formatted != text {
             return Err(CliError::message(format!(

@@ -14,13 +14,13 @@ use std::path::Path;
 
 use super::solve::Args;
 use super::{CliError, CmdResult};
-use cellc::import::{Dataset, parse_dataset};
-use cellc::milp::SolveOptions;
+use cellc::PipelineError;
+use cellc::SolveOptions;
 use cellc::model::PwlTolerance;
-use cellc::pipeline::{self, PipelineError};
 use cellc::report::benchmark::{Doc, SCHEMA, table};
 use cellc::report::json;
-use cellc::schedule::cyclic::{self, CyclicError, CyclicOptions};
+use cellc::{CyclicError, CyclicOptions};
+use cellc::{Dataset, parse_dataset};
 
 /// Default time limit per instance, s, when none is given.
 pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
@@ -34,28 +34,28 @@ pub fn is_xml(path: &Path) -> bool {
 
 /// True when `path` names an XML dataset or a cyclic `.cell` file.
 pub fn is_dataset(path: &Path) -> bool {
-    is_xml(path) || cellc::lower::is_cyclic(path)
+    is_xml(path) || cellc::is_cyclic(path)
 }
 
 /// Reads and parses a dataset file, or lowers a cyclic `.cell` file as a dataset of one
 /// instance.
 pub fn load_dataset(path: &Path) -> Result<Dataset, CliError> {
     if !is_xml(path) {
-        return match cellc::lower::load_any(path)? {
-            cellc::lower::AnyCell::Cyclic(cell, sources) => Ok(Dataset {
+        return match cellc::load_any(path)? {
+            cellc::AnyCell::Cyclic(cell, sources) => Ok(Dataset {
                 name: None,
                 desc: None,
                 instances: vec![cell],
                 operations: vec![Vec::new()],
                 sources,
             }),
-            cellc::lower::AnyCell::Ordinary(..) => Err(CliError::message(format!(
+            cellc::AnyCell::Ordinary(..) => Err(CliError::message(format!(
                 "{} is not a cyclic cell",
                 path.display()
             ))),
         };
     }
-    let text = cellc::input::read_to_string(path)
+    let text = cellc::read_input_to_string(path)
         .map_err(|e| CliError::message(format!("cannot read {}: {e}", path.display())))?;
     parse_dataset(&path.display().to_string(), text)
         .map_err(|e| CliError::diagnostics(&e.sources, &e.diagnostics))
@@ -135,7 +135,7 @@ pub fn selected(data: &Dataset, instance: Option<usize>) -> Result<Vec<usize>, C
 
 /// An error of the scheduler placed at the dataset's element.
 fn cyclic_error(data: &Dataset, e: PipelineError) -> CliError {
-    use cellc::diagnostic::Diagnostic;
+    use cellc::Diagnostic;
     let PipelineError::Cyclic(e) = e else {
         return CliError::message(e.to_string());
     };
@@ -220,12 +220,12 @@ pub fn solve_dataset(args: &Args) -> CmdResult {
             std::time::Instant::now()
         });
         let line = super::progress::anytime_line(&format!("instance {k}"));
-        let tell = |p: &cyclic::TracePoint| {
+        let tell = |p: &cellc::TracePoint| {
             if let Some(b) = &line {
                 b.set_message(super::progress::anytime_message(p));
             }
         };
-        let r = pipeline::solve_instance(&data, k, &opts, args.timings, Some(&tell));
+        let r = cellc::solve_instance(&data, k, &opts, args.timings, Some(&tell));
         if let Some(b) = &line {
             b.finish_and_clear();
         }

@@ -1,9 +1,9 @@
 //! `cellc import FILE.xml [--instance N] [-o DIR]`: the instances of a dataset of the public
 //! benchmark (`dataset.xsd`) as readable cyclic `.cell` files.
 //!
-//! Each instance is written by [`cellc::import::write::to_cell`] and lowered back before it is
+//! Each instance is written by [`cellc::to_cell`] and lowered back before it is
 //! written: a text that would not lower to the instance it came from (field by field,
-//! [`cellc::import::write::differences`]) is an error, never a file. With `-o DIR` every
+//! [`cellc::differences`]) is an error, never a file. With `-o DIR` every
 //! selected instance is a file `STEM-N.cell` in DIR, written whole (a staging directory renamed
 //! into place, with `cellc-manifest.json`); without it the one selected instance (`--instance
 //! N`, needed when the dataset has several) is printed on stdout.
@@ -13,8 +13,8 @@ use std::path::{Path, PathBuf};
 use super::import::{load_dataset, selected};
 use super::outdir::OutDir;
 use super::{CliError, CmdResult, out};
-use cellc::import::write::{Origin, as_written, differences, to_cell};
-use cellc::lower::{AnyCell, load_any_str};
+use cellc::{AnyCell, load_any_str};
+use cellc::{Origin, as_written, differences, to_cell};
 
 /// Arguments of `cellc import`.
 #[derive(Debug, clap::Args)]
@@ -79,7 +79,7 @@ pub fn run(args: &Args) -> CmdResult {
 }
 
 /// The `.cell` text of instance `k`, checked to lower back to it.
-fn cell_text(data: &cellc::import::Dataset, file: &Path, k: usize) -> Result<String, CliError> {
+fn cell_text(data: &cellc::Dataset, file: &Path, k: usize) -> Result<String, CliError> {
     let cell = &data.instances[k];
     let origin = Origin {
         file: file.display().to_string(),

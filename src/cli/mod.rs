@@ -12,9 +12,9 @@ use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
-use cellc::diagnostic::{self, Diagnostic};
+use cellc::Diagnostic;
+use cellc::SourceMap;
 use cellc::model::{Cell, OpId, OperationKind};
-use cellc::span::SourceMap;
 
 pub mod certify;
 pub mod check;
@@ -82,7 +82,7 @@ enum Command {
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// Invalid input: diagnostics about the sources; exit code 1.
-    #[error("{}", diagnostic::render(sources, diagnostics))]
+    #[error("{}", cellc::render_diagnostics(sources, diagnostics))]
     Diagnostics {
         /// The sources the diagnostics point into.
         sources: SourceMap,
@@ -134,8 +134,8 @@ impl CliError {
     }
 }
 
-impl From<cellc::lower::Failed> for CliError {
-    fn from(f: cellc::lower::Failed) -> Self {
+impl From<cellc::LoadError> for CliError {
+    fn from(f: cellc::LoadError) -> Self {
         CliError::Diagnostics {
             diagnostics: f.diagnostics(),
             sources: f.sources,
@@ -172,17 +172,17 @@ pub type CmdResult = Result<(), CliError>;
 /// Parses and lowers a cell file, rendering any diagnostics into a [`CliError`].
 /// Warnings are printed to stderr and do not fail.
 pub fn load_cell(path: &Path) -> Result<Cell, CliError> {
-    let (cell, warnings) = cellc::lower::load_file(path)?;
+    let (cell, warnings) = cellc::load_file(path)?;
     let mut diags: Vec<Diagnostic> = warnings.iter().map(|w| w.to_diagnostic()).collect();
     diags.extend(rounding_warnings(&cell));
     if !diags.is_empty() {
-        out::eprint(&diagnostic::render(&cell.sources, &diags));
+        out::eprint(&cellc::render_diagnostics(&cell.sources, &diags));
     }
     Ok(cell)
 }
 
 /// A warning per sampled motion whose accelerations its rounding dominates
-/// ([`cellc::trajectory::sampled::rounding`]). A file that cannot be read is left to the
+/// ([`cellc::rounding`]). A file that cannot be read is left to the
 /// error of the stage that reads it.
 fn rounding_warnings(cell: &Cell) -> Vec<Diagnostic> {
     use cellc::model::Path as Motion;
@@ -194,10 +194,10 @@ fn rounding_warnings(cell: &Cell) -> Vec<Diagnostic> {
         let Some(dof) = cell.robots.get(op.robot.0).and_then(|r| r.dof) else {
             continue;
         };
-        let Ok(text) = cellc::input::read_to_string(path) else {
+        let Ok(text) = cellc::read_input_to_string(path) else {
             continue;
         };
-        if let Some(r) = cellc::trajectory::sampled::rounding(&text, dof) {
+        if let Some(r) = cellc::rounding(&text, dof) {
             out.push(
                 Diagnostic::warning(
                     format!(

@@ -2,7 +2,7 @@
 //!
 //! In: a length and a label. Out: an indicatif bar on stderr, or nothing when stderr is not a
 //! terminal. The library reports progress through plain callbacks
-//! ([`cellc::scaling::cell_energy`]); this is where they meet the terminal.
+//! ([`cellc::cell_energy`]); this is where they meet the terminal.
 
 use std::io::IsTerminal;
 
@@ -46,17 +46,15 @@ pub fn with_motion_bar<T>(
     result
 }
 
-/// The energy functions of every motion of `cell` on `grid` ([`cellc::scaling::cell_energy_with`]),
+/// The energy functions of every motion of `cell` on `grid` ([`cellc::cell_energy_with`]),
 /// with a bar counting the motions when `show` and stderr is a terminal.
 pub fn cell_energy(
     cell: &cellc::model::Cell,
     grid: cellc::model::DpGrid,
     show: bool,
-) -> Result<Vec<Option<cellc::scaling::EnergyCurves>>, super::CliError> {
-    with_motion_bar(cell, show, |tick| {
-        cellc::scaling::cell_energy_with(cell, grid, tick)
-    })
-    .map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
+) -> Result<Vec<Option<cellc::EnergyCurves>>, super::CliError> {
+    with_motion_bar(cell, show, |tick| cellc::cell_energy_with(cell, grid, tick))
+        .map_err(|(op, e)| super::CliError::diagnostics(&cell.sources, &[e.diagnostic(cell, op)]))
 }
 
 /// A live line on stderr for an anytime solve (hidden when stderr is not a terminal): the
@@ -76,8 +74,8 @@ pub fn anytime_line(label: &str) -> Option<ProgressBar> {
 }
 
 /// The line's text at trace point `p`.
-pub fn anytime_message(p: &cellc::schedule::cyclic::TracePoint) -> String {
-    let gap = cellc::schedule::cyclic::anytime::gap(p.objective, p.bound);
+pub fn anytime_message(p: &cellc::TracePoint) -> String {
+    let gap = cellc::gap(p.objective, p.bound);
     if p.objective.is_finite() {
         format!(
             "incumbent {:.2} J, bound {:.2} J, gap {:.3} %",

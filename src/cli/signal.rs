@@ -1,6 +1,6 @@
 //! SIGINT and SIGTERM: outside a solve they end cellc at once (exit 130 or 143, nothing is
 //! lost that was not yet computed); during a solve the first one stops HiGHS through its
-//! callback ([`cellc::milp::Interrupt`]), the command writes the best schedule found with its
+//! callback ([`cellc::Interrupt`]), the command writes the best schedule found with its
 //! gap and exits with the same code; a second one ends cellc at once.
 //!
 //! Built on signal-hook (its handlers only store to atomics, which is async-signal-safe).
@@ -8,7 +8,7 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
 
-use cellc::milp::Interrupt;
+use cellc::Interrupt;
 
 /// The handlers' shared state.
 struct State {

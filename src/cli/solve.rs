@@ -10,11 +10,11 @@ use std::path::PathBuf;
 use super::out;
 use super::outdir::OutDir;
 use super::{CliError, CmdResult};
-use cellc::milp::{HighsOption, SolveError};
 use cellc::model::{Cell, CycleBound, Scaling};
-use cellc::pipeline::{self, PipelineError, SolveRequest};
 use cellc::report::{gantt, json, table};
-use cellc::schedule::{Schedule, ScheduleOptions};
+use cellc::{HighsOption, SolveError};
+use cellc::{PipelineError, SolveRequest};
+use cellc::{Schedule, ScheduleOptions};
 
 /// Scaling strategy on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -69,7 +69,7 @@ pub struct SolverArgs {
 pub enum Threads {
     /// One per core (`auto`).
     Auto,
-    /// This many, 1..=[`cellc::lower::MAX_THREADS`].
+    /// This many, 1..=[`cellc::MAX_THREADS`].
     Count(usize),
 }
 
@@ -92,10 +92,10 @@ pub fn parse_threads(text: &str) -> Result<Threads, String> {
         return Ok(Threads::Auto);
     }
     match t.parse::<usize>() {
-        Ok(n) if (1..=cellc::lower::MAX_THREADS).contains(&n) => Ok(Threads::Count(n)),
+        Ok(n) if (1..=cellc::MAX_THREADS).contains(&n) => Ok(Threads::Count(n)),
         _ => Err(format!(
             "expected `auto` or a whole number from 1 to {}, got `{text}`",
-            cellc::lower::MAX_THREADS
+            cellc::MAX_THREADS
         )),
     }
 }
@@ -161,7 +161,7 @@ pub fn tuning(
             .transpose()
     };
     opts.solver.log = var("CELLC_HIGHS_LOG").is_some();
-    opts.solver.on_log = Some(cellc::milp::LogSink(std::sync::Arc::new(|line: &str| {
+    opts.solver.on_log = Some(cellc::LogSink(std::sync::Arc::new(|line: &str| {
         super::out::eprintln(line);
     })));
     opts.pair_bounds = var("CELLC_NO_PAIRS").is_none();
@@ -262,19 +262,19 @@ pub fn parse_cycle(text: &str) -> Result<CycleBound, CliError> {
     CycleBound::parse(text).map_err(CliError::Usage)
 }
 
-/// Writes one trajectory CSV per motion operation ([`pipeline::scheduled_motions`]).
+/// Writes one trajectory CSV per motion operation ([`cellc::scheduled_motions`]).
 pub fn write_trajectories(
     dir: &mut OutDir,
     cell: &Cell,
     s: &Schedule,
     scaling: Scaling,
 ) -> Result<usize, CliError> {
-    let motions = pipeline::scheduled_motions(cell, s, scaling).map_err(|e| solve_err(cell, &e))?;
+    let motions = cellc::scheduled_motions(cell, s, scaling).map_err(|e| solve_err(cell, &e))?;
     for (op, table) in &motions {
         let name = cell.op(*op).qualified_name();
         dir.write(
-            &cellc::milp::bounded_name(format!("trajectory-{name}.csv")),
-            cellc::trajectory::export::to_csv(table).as_bytes(),
+            &cellc::bounded_name(format!("trajectory-{name}.csv")),
+            cellc::trajectory_csv(table).as_bytes(),
         )?;
     }
     Ok(motions.len())
@@ -295,10 +295,10 @@ pub struct Solved {
     /// The cell.
     pub cell: Cell,
     /// The schedule, the baseline and the scaling.
-    pub solved: pipeline::Solved,
+    pub solved: cellc::Solved,
 }
 
-/// Loads and solves the file ([`pipeline::solve_cell`]), with a bar counting the energy
+/// Loads and solves the file ([`cellc::solve_cell`]), with a bar counting the energy
 /// functions on a terminal. Interrupted (SIGINT, SIGTERM) during a solve, it keeps the best
 /// schedule found; the baseline is then skipped.
 pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
@@ -308,16 +308,15 @@ pub fn solve_file(args: &Args) -> Result<Solved, CliError> {
         cycle: args.cycle.as_deref().map(parse_cycle).transpose()?,
         options: args.solver.options(&cell)?,
     };
-    let solved = super::progress::with_motion_bar(&cell, true, |tick| {
-        pipeline::solve_cell(&cell, &req, tick)
-    })
-    .map_err(|e| match (&e, args.cycle.as_deref()) {
-        (PipelineError::CycleTooLong { seconds }, Some(text)) => CliError::Usage(format!(
-            "cycle bound `{text}` is {seconds:.3e} s, too long: it must be {}",
-            cellc::model::MAX_CYCLE_TEXT
-        )),
-        _ => solve_err(&cell, &e),
-    })?;
+    let solved =
+        super::progress::with_motion_bar(&cell, true, |tick| cellc::solve_cell(&cell, &req, tick))
+            .map_err(|e| match (&e, args.cycle.as_deref()) {
+                (PipelineError::CycleTooLong { seconds }, Some(text)) => CliError::Usage(format!(
+                    "cycle bound `{text}` is {seconds:.3e} s, too long: it must be {}",
+                    cellc::model::MAX_CYCLE_TEXT
+                )),
+                _ => solve_err(&cell, &e),
+            })?;
     Ok(Solved { cell, solved })
 }
 

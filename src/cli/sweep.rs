@@ -12,10 +12,9 @@ use super::out;
 use super::outdir::OutDir;
 use super::solve::{SolverArgs, solve_err};
 use super::{CliError, CmdResult};
-use cellc::pipeline;
+use cellc::MinCycle;
 use cellc::report::json;
 use cellc::report::sweep::{self, Point};
-use cellc::schedule::MinCycle;
 
 /// Arguments of `cellc sweep`.
 #[derive(Debug, clap::Args)]
@@ -75,7 +74,7 @@ pub fn point_count(from: f64, to: f64, step: f64) -> Result<usize, CliError> {
     Ok(n as usize)
 }
 
-/// Runs the sweep ([`pipeline::sweep`]) and returns the minimum cycle time and the points
+/// Runs the sweep ([`cellc::sweep`]) and returns the minimum cycle time and the points
 /// (those solved before a signal, when one came: see [`super::signal::received`]).
 pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), CliError> {
     let (from, to, step) = (
@@ -85,7 +84,7 @@ pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), 
     );
     let n = point_count(from, to, step)?;
     let cell = super::load_cell(&args.file)?;
-    let req = pipeline::SweepRequest {
+    let req = cellc::SweepRequest {
         from,
         step,
         points: n,
@@ -94,7 +93,7 @@ pub fn sweep(args: &Args) -> Result<(cellc::model::Cell, MinCycle, Vec<Point>), 
     let bar = indicatif::ProgressBar::new((n * 3) as u64);
     let tick = || bar.inc(1);
     let result = super::progress::with_motion_bar(&cell, true, |motion| {
-        pipeline::sweep(&cell, &req, motion, &tick)
+        cellc::sweep(&cell, &req, motion, &tick)
     });
     bar.finish_and_clear();
     let (mc, points) = result.map_err(|e| solve_err(&cell, &e))?;

@@ -13,8 +13,7 @@ use std::path::PathBuf;
 
 use super::out;
 use super::{CliError, CmdResult};
-use cellc::pipeline::{self, Motion, MotionRequest, MotionScaling, PipelineError};
-use cellc::trajectory::export;
+use cellc::{Motion, MotionRequest, MotionScaling, PipelineError};
 
 /// Arguments of `cellc trajectory`.
 #[derive(Debug, clap::Args)]
@@ -81,10 +80,10 @@ pub fn parse_period(text: &str) -> Result<f64, String> {
 }
 
 /// [`parse_period`] for a sampling period (`--rate`): at least
-/// [`cellc::lower::MIN_CONTROLLER_PERIOD`], as the file's `controller_period`.
+/// [`cellc::MIN_CONTROLLER_PERIOD`], as the file's `controller_period`.
 pub fn parse_rate(text: &str) -> Result<f64, String> {
     let p = parse_period(text)?;
-    if p < cellc::lower::MIN_CONTROLLER_PERIOD {
+    if p < cellc::MIN_CONTROLLER_PERIOD {
         return Err(format!(
             "the sampling period must be at least 0.1 ms (10 000 samples per second), got `{text}`"
         ));
@@ -129,7 +128,7 @@ pub fn run(args: &Args) -> CmdResult {
         period: Some(period),
         grid: Some(args.grid.apply(cell.settings.dp)?),
     };
-    let m = pipeline::motion(&cell, op, &req).map_err(|e| match e {
+    let m = cellc::motion(&cell, op, &req).map_err(|e| match e {
         PipelineError::TooManySamples { .. } | PipelineError::Exact { .. } => {
             CliError::message(e.to_string())
         }
@@ -140,7 +139,7 @@ pub fn run(args: &Args) -> CmdResult {
     }
     let table = &m.table;
     if let Some(path) = &args.output {
-        cellc::report::write_atomic(path, export::to_csv(table).as_bytes())
+        cellc::report::write_atomic(path, cellc::trajectory_csv(table).as_bytes())
             .map_err(|e| CliError::message(format!("cannot write `{}`: {e}", path.display())))?;
     }
     if args.duration.is_none() {
@@ -160,7 +159,7 @@ pub fn run(args: &Args) -> CmdResult {
             period * 1e3
         ))?;
     }
-    out::print(&export::summary(&m.robot, table))?;
+    out::print(&cellc::trajectory_summary(&m.robot, table))?;
     if let Some(path) = &args.plot {
         super::energy::write_power_plot(path, &operation.qualified_name(), table)?;
     }

@@ -1,6 +1,7 @@
 //! Reports: files written whole or not at all, tables, JSON and SVG plots.
 
 pub mod plot;
+pub mod profiles;
 
 use std::io::Write;
 use std::path::Path;
@@ -98,9 +99,12 @@ pub fn plural(n: usize, one: &str, many: &str) -> String {
 }
 
 pub mod benchmark;
+pub mod certify;
 pub mod energy;
+pub mod energy_table;
 pub mod gantt;
 pub mod json;
+pub mod study;
 pub mod summary;
 pub mod sweep;
 pub mod table;

@@ -36,6 +36,24 @@ use crate::schedule::{
 };
 use crate::trajectory::export::{self, Table};
 
+mod certify;
+mod orders;
+mod profiles;
+mod study;
+
+pub use certify::{At, Certified, CertifyRow, ExactPoint, MAX_AT_T0, certify};
+pub use orders::{Orders, orders, orders_text, shortest_durations};
+pub use profiles::{Profile, profiles};
+pub use study::{Axis, BENCH, FACTORS, StudyRow, study};
+
+impl DpGrid {
+    /// Checks the grid as the DP needs it (sizes, stretch, refinement): the message says what
+    /// is wrong.
+    pub fn check(&self) -> Result<(), String> {
+        crate::scaling::dp::DpModel::check_grid(self).map_err(|e| e.to_string())
+    }
+}
+
 /// Why a pipeline call failed.
 #[derive(Debug, thiserror::Error)]
 pub enum PipelineError {
@@ -86,6 +104,13 @@ pub enum PipelineError {
     /// The worker threads could not be started.
     #[error("cannot start worker threads: {0}")]
     Threads(String),
+    /// A request the library refuses: a duration, factor or bound out of range (the message
+    /// says which and why).
+    #[error("{0}")]
+    Usage(String),
+    /// An error already placed in the cell's sources.
+    #[error("{}", .0.message)]
+    Located(Diagnostic),
     /// A scheduling error of a cyclic cell (dataset instance).
     #[error("{0}")]
     Cyclic(CyclicError),
@@ -97,6 +122,7 @@ impl PipelineError {
         match self {
             PipelineError::Energy { op, error } => vec![error.diagnostic(cell, *op)],
             PipelineError::Schedule(e) => vec![e.to_diagnostic(cell)],
+            PipelineError::Located(d) => vec![d.clone()],
             e => vec![Diagnostic::error_without_span(e.to_string())],
         }
     }

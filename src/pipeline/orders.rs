@@ -1,0 +1,82 @@
+//! The paper's count of orderings (section IV: 1280 valid integer combinations, 44 feasible
+//! near the minimum cycle) by enumeration, with every duration at its shortest (T0 for motions,
+//! from the time-optimal parametrization; no energy function is computed): `cellc orders`.
+
+use std::fmt::Write as _;
+
+use super::PipelineError;
+use crate::diagnostic::Diagnostic;
+use crate::dynamics::RobotModel;
+use crate::model::{Cell, OpId, OperationKind};
+use crate::schedule::enumerate;
+
+pub use crate::schedule::enumerate::Orderings as Orders;
+
+/// The shortest duration of every operation: T0 (and its own bound) for motions, the fixed
+/// duration of process steps, the domain's start (and the bound) for given energy functions.
+pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, PipelineError> {
+    let mut robots = Vec::with_capacity(cell.robots.len());
+    for r in &cell.robots {
+        let model = RobotModel::from_robot(r)
+            .map_err(|e| PipelineError::Located(Diagnostic::error(e.to_string(), r.span)))?;
+        robots.push(model);
+    }
+    let mut d = Vec::with_capacity(cell.operations.len());
+    for (i, op) in cell.operations.iter().enumerate() {
+        let lo = op.duration.min.unwrap_or(0.0);
+        d.push(match &op.kind {
+            OperationKind::Hold { duration, .. } => *duration,
+            OperationKind::Given(f) => f.domain().0.max(lo),
+            OperationKind::Move(_) => {
+                let id = OpId(i);
+                let t0 = crate::trajectory::reference(cell, id, &robots[op.robot.0])
+                    .map_err(|e| PipelineError::Located(e.diagnostic(cell, id)))?
+                    .t0;
+                t0.max(lo)
+            }
+        });
+    }
+    Ok(d)
+}
+
+/// The orderings of `cell`'s zones and tasks at their shortest durations.
+pub fn orders(cell: &Cell) -> Result<Orders, PipelineError> {
+    let dmin = shortest_durations(cell)?;
+    enumerate::enumerate(cell, &dmin)
+        .map_err(|e| PipelineError::Usage(format!("{}: {e}", cell.name)))
+}
+
+/// The report of `cellc orders`: the disjunctions, how many the precedences decide, the valid
+/// combinations, the least makespan and how many fit each of `ratios` × that minimum.
+pub fn orders_text(cell: &Cell, o: &Orders, ratios: &[f64]) -> String {
+    let min = o.makespans[0];
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "cell \"{}\": {} operations at their shortest durations",
+        cell.name,
+        cell.operations.len()
+    );
+    let _ = writeln!(
+        t,
+        "disjunctions: {} zone pairs, {} task pairs; {} decided by the precedences, {} free",
+        o.zone_pairs, o.task_pairs, o.decided, o.free
+    );
+    let _ = writeln!(
+        t,
+        "combinations of the free ones: {}; valid (no cycle with the precedences): {}",
+        o.combinations(),
+        o.makespans.len()
+    );
+    let _ = writeln!(t, "minimum cycle time by enumeration: {min:.3} s");
+    for &r in ratios {
+        let _ = writeln!(
+            t,
+            "  feasible at {:>6.1}% ({:.3} s): {}",
+            100.0 * r,
+            r * min,
+            o.feasible_at(r * min)
+        );
+    }
+    t
+}
