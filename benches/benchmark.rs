@@ -7,8 +7,7 @@
 
 use std::path::Path;
 
-use cellc::import::parse_dataset;
-use cellc::schedule::cyclic::{self, CyclicOptions};
+use cellc::CyclicOptions;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 mod common;
@@ -16,7 +15,7 @@ use common::CpuTime;
 
 fn solve(name: &str, text: &str) -> f64 {
     let data = parse_dataset(name, text.to_string()).expect("imports");
-    let r = cyclic::solve(&data.instances[0], &CyclicOptions::default()).expect("solves");
+    let r = cellc::solve_cyclic(&data.instances[0], &CyclicOptions::default()).expect("solves");
     let check = r.check.expect("a schedule");
     assert!(check.ok(), "{:?}", check.violations);
     check.energy

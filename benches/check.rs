@@ -28,7 +28,7 @@ fn check<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
         let text = gen_cell::chained_cell(100, tasks);
         g.bench_function(format!("{}_tasks", 100 * tasks), |b| {
             b.iter(|| {
-                let (cell, _) = cellc::lower::load_str("chained.cell", &text).expect("lowers");
+                let (cell, _) = cellc::load_str("chained.cell", &text).expect("lowers");
                 black_box(cell.operations.len())
             })
         });

@@ -17,16 +17,17 @@ mod common;
 
 use std::hint::black_box;
 
+use cellc::DpData;
+use cellc::OperationScaling;
 use cellc::model::{DpGrid, Regeneration};
-use cellc::scaling::OperationScaling;
-use cellc::scaling::dp::{self, DpData};
+use cellc::scaling::dp::{self};
 use common::CpuTime;
 use criterion::measurement::{Measurement, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn scaling(grid: DpGrid) -> OperationScaling {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
-    let (cell, _) = cellc::lower::load_file(&path).expect("example loads");
+    let (cell, _) = cellc::load_file(&path).expect("example loads");
     let op = cell.find_op("puma.carry").expect("operation puma.carry");
     OperationScaling::with_method(&cell, op, grid, cellc::model::EnergyMethod::Dp)
         .expect("DP model")

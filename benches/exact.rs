@@ -1,7 +1,7 @@
 //! Energy functions of a whole cell and the exact solver, from the cell files.
 //!
 //! - `energy/case_study`: every motion's energy functions of `examples/pumas-with-process-steps.cell`
-//!   (`scaling::cell_energy`, rayon over the machine's cores), what `cellc energy` computes;
+//!   (`cellc::cell_energy`, rayon over the machine's cores), what `cellc energy` computes;
 //!   `energy/four_robot_cell` the same for the paper's case study, `examples/four-robot-cell.cell`
 //!   (40 motions); `energy/case_study_exact` the case study with `energy_method exact`. Wall
 //!   clock: the target (≤ 1 s) is for the command on 2 cores.
@@ -15,14 +15,14 @@ mod common;
 
 use std::hint::black_box;
 
+use cellc::ExactOptions;
+use cellc::OperationScaling;
 use cellc::model::{EnergyMethod, Regeneration};
-use cellc::scaling::exact::ExactOptions;
-use cellc::scaling::{self, OperationScaling};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn cell(name: &str) -> cellc::model::Cell {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(name);
-    cellc::lower::load_file(&path).expect("example loads").0
+    cellc::load_file(&path).expect("example loads").0
 }
 
 fn case_study(c: &mut Criterion) {
@@ -48,7 +48,7 @@ fn case_study(c: &mut Criterion) {
         let mut cell = cell(file);
         cell.settings.energy_method = method;
         g.bench_function(name, |b| {
-            b.iter(|| black_box(scaling::cell_energy(&cell, &|| {}).expect("energy")))
+            b.iter(|| black_box(cellc::cell_energy(&cell, &|| {}).expect("energy")))
         });
     }
     g.finish();

@@ -10,8 +10,8 @@ mod common;
 
 use std::hint::black_box;
 
-use cellc::dynamics::{Data, PathCoefficients, RobotModel, gravity, mass_matrix, project, rnea};
 use cellc::model::{self, RobotSource};
+use cellc::{Data, PathCoefficients, RobotModel, gravity, mass_matrix, project, rnea};
 use common::CpuTime;
 use criterion::measurement::{Measurement, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};

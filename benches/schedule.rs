@@ -4,13 +4,13 @@
 //!   energy curves are computed once, outside the timing; timed: PWL + compile + minimum cycle
 //!   time + least energy at 110 % of it, gap 1e-4 (proven optimal), checker. Target <= 1 s.
 //! - `paper_like`: a generated cell of the same shape with given convex energy functions
-//!   (`schedule::generate::paper_like(1)`), the same pipeline.
+//!   (`cellc::generate::paper_like(1)`), the same pipeline.
 //! - `ten_robots_line`: 10 robots x 3 tasks x 5 operations = 150 operations, 8 zones, generated
-//!   with the robots in a line, each zone shared by 2 or 3 neighbours (`schedule::generate::line`,
+//!   with the robots in a line, each zone shared by 2 or 3 neighbours (`cellc::generate::line`,
 //!   seed 2; the public benchmark generator's topology), to a 1 % gap at 110 % of the minimum,
 //!   time limit 60 s per solve. Target <= 60 s.
 //! - `ten_robots_dense`: the same sizes with every zone open to every robot
-//!   (`schedule::generate::cell`, seed 2; each zone shared by ~7 robots): a stress test that
+//!   (`cellc::generate::cell`, seed 2; each zone shared by ~7 robots): a stress test that
 //!   ends at its 60 s time limit above the 1 % gap (figures in docs/performance.md, measured
 //!   once per configuration rather than with criterion's 10 samples of ~65 s each).
 //!
@@ -19,9 +19,9 @@
 //!
 //! Run: `cargo bench --bench schedule` (figures in docs/performance.md, "Scheduling").
 
-use cellc::milp::SolveOptions;
+use cellc::SolveOptions;
 use cellc::model::{Cell, Scaling};
-use cellc::schedule::{self, Inputs, MotionCurves, ScheduleOptions, generate};
+use cellc::{Inputs, MotionCurves, ScheduleOptions, generate};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 mod common;
@@ -37,8 +37,8 @@ fn run(cell: &Cell, curves: &[Option<MotionCurves>], gap: f64, limit: f64) -> f6
         ..Default::default()
     }
     .into();
-    let mc = schedule::min_cycle(cell, &inp, &opts).expect("min cycle");
-    let s = schedule::solve_at(cell, &inp, 1.1 * mc.seconds, &mc, &opts).expect("solve");
+    let mc = cellc::min_cycle(cell, &inp, &opts).expect("min cycle");
+    let s = cellc::solve_at(cell, &inp, 1.1 * mc.seconds, &mc, &opts).expect("solve");
     assert!(s.check.ok());
     s.objective
 }
@@ -46,8 +46,8 @@ fn run(cell: &Cell, curves: &[Option<MotionCurves>], gap: f64, limit: f64) -> f6
 fn case_study_curves() -> (Cell, Vec<Option<MotionCurves>>) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples/pumas-with-process-steps.cell");
-    let (cell, _) = cellc::lower::load_file(&path).expect("case study loads");
-    let curves = cellc::scaling::cell_energy(&cell, &|| {}).expect("energy curves");
+    let (cell, _) = cellc::load_file(&path).expect("case study loads");
+    let curves = cellc::cell_energy(&cell, &|| {}).expect("energy curves");
     (cell, curves)
 }
 

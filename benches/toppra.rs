@@ -16,9 +16,10 @@ mod common;
 
 use std::hint::black_box;
 
-use cellc::dynamics::{Data, RobotModel};
+use cellc::Solver;
 use cellc::model::{self, PerJoint, RobotSource};
-use cellc::trajectory::{self, Solver};
+use cellc::trajectory::{self};
+use cellc::{Data, RobotModel};
 use common::CpuTime;
 use criterion::measurement::{Measurement, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -67,13 +68,13 @@ fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     let path = trajectory::path_samples(&spline, &robot, &mut data, 100);
     let bounds = robot.joint_bounds();
     let mut solver = Solver::default();
-    let t0 = trajectory::parametrize(&path, &bounds, &mut solver)
+    let t0 = cellc::parametrize(&path, &bounds, &mut solver)
         .expect("feasible")
         .duration();
     assert!(t0 > 0.0);
     c.bench_function(&format!("{clock}/toppra/parametrize_100"), |b| {
         b.iter(|| {
-            trajectory::parametrize(black_box(&path), &bounds, &mut solver)
+            cellc::parametrize(black_box(&path), &bounds, &mut solver)
                 .map(|p| p.duration())
                 .unwrap_or(f64::NAN)
         })
@@ -81,7 +82,7 @@ fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     c.bench_function(&format!("{clock}/toppra/reference_100"), |b| {
         b.iter(|| {
             let path = trajectory::path_samples(black_box(&spline), &robot, &mut data, 100);
-            trajectory::parametrize(&path, &bounds, &mut solver)
+            cellc::parametrize(&path, &bounds, &mut solver)
                 .map(|p| p.duration())
                 .unwrap_or(f64::NAN)
         })

@@ -48,15 +48,20 @@ mod units;
 // The facade: what a program needs, at the crate root (docs/api.md shows a whole program).
 
 // Loading a cell, with diagnostics.
-pub use diagnostic::{Diagnostic, Severity, render as render_diagnostics};
+pub use diagnostic::{
+    Diagnostic, MAX_SHOWN as MAX_DIAGNOSTICS_SHOWN, Severity, render as render_diagnostics,
+};
 pub use format::format as format_cell;
 pub use input::{read as read_input, read_to_string as read_input_to_string};
+pub use lower::Error as LowerError;
+pub use lower::error::{Duplicated, NameKind};
 pub use lower::{
     AnyCell, Failed as LoadError, MAX_THREADS, MIN_CONTROLLER_PERIOD, Warning, is_cyclic, load_any,
     load_any_str, load_file, load_str,
 };
 pub use span::{FileId, Location, SourceMap, Span};
 pub use syntax::{decode, not_utf8, parse as parse_syntax, printable};
+pub use units::Quantity;
 
 // The model.
 pub use model::cyclic::CyclicCell;
@@ -65,9 +70,17 @@ pub use model::{
     RobotId, Scaling,
 };
 
-// Dynamics, energy functions and trajectories.
-pub use dynamics::{DynamicsError, RobotModel};
-pub use energy::{CsvError, EnergyByRegen, Evaluation, evaluate_csv};
+// Rigid-body dynamics and the motor power model.
+pub use dynamics::{
+    BUILTIN_NAMES, Data, DynamicsError, PathCoefficients, RobotModel, bias, builtin_dof, gravity,
+    mass_matrix, project, rnea,
+};
+pub use energy::{
+    CsvError, EnergyByRegen, EnergyIntegrator, Evaluation, MotionError, MotionPower, evaluate_csv,
+    holding_power, joint_power, motion_energy, total_power,
+};
+
+// Time-optimal trajectories (TOPP), energy functions and energy-optimal trajectories.
 pub use pipeline::{
     At, Axis, BENCH, Certified, CertifyRow, ExactPoint, FACTORS, MAX_AT_T0, Profile, StudyRow,
     certify, profiles, study,
@@ -75,11 +88,19 @@ pub use pipeline::{
 pub use pipeline::{
     Motion, MotionRequest, MotionScaling, check_samples, energy_function, motion, scheduled_motions,
 };
-pub use scaling::{EnergyCurves, OperationScaling, ScalingError, cell_energy_with, interp_at};
+pub use scaling::dp::{DpData, DpModel, NuProfile};
+pub use scaling::exact::{ExactError, ExactModel, ExactOptions, ExactSolution};
+pub use scaling::trace::{Strategy, Traced, solution as trace_solution, trace};
+pub use scaling::{DpRuns, Method};
+pub use scaling::{
+    EnergyCurves, OperationScaling, ScalingError, cell_energy, cell_energy_with, interp_at,
+};
 pub use trajectory::export::{
     Sampled, Table, summary as trajectory_summary, to_csv as trajectory_csv,
 };
+pub use trajectory::export::{evaluate, peaks, sample};
 pub use trajectory::sampled::{Rounding, rounding};
+pub use trajectory::{ErrorKind, Reference, Solver, TrajectoryError, parametrize, reference};
 
 // Scheduling: compile, solve, check.
 pub use milp::{
@@ -93,7 +114,8 @@ pub use pipeline::{
 pub use pipeline::{Orders, orders, orders_text, shortest_durations};
 pub use schedule::cyclic::anytime::gap;
 pub use schedule::{
-    CheckReport, Compiled, MinCycle, Schedule, ScheduleError, ScheduleOptions, check,
+    Binding, CheckReport, Compiled, EnergyBreakdown, Goal, Inputs, MinCycle, MotionCurves,
+    OpResult, Schedule, ScheduleError, ScheduleOptions, check, compile, min_cycle, solve, solve_at,
 };
 
 // Typed results.
@@ -101,8 +123,13 @@ pub use report::benchmark::{Doc as BenchmarkDoc, Row as BenchmarkRow};
 pub use report::energy::EnergyDoc;
 pub use report::json::{Num, Results, Sweep, to_text as to_json};
 
-// The benchmark datasets.
+// The benchmark datasets, and synthetic cells for benchmarks.
 pub use import::write::{Origin, WriteError, as_written, differences, to_cell};
 pub use import::{Dataset, ImportError, parse_dataset};
 pub use pipeline::solve_instance;
-pub use schedule::cyclic::{CyclicError, CyclicOptions, CyclicResult, TracePoint};
+pub use schedule::cyclic::{
+    AnytimeLimits, CyclicCheck, CyclicCompiled, CyclicError, CyclicOptions, CyclicResult,
+    CyclicSchedule, Pwl, TracePoint, check as check_cyclic, compile as compile_cyclic,
+    solve as solve_cyclic,
+};
+pub use schedule::generate;

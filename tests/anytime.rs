@@ -8,10 +8,8 @@
 
 use std::path::Path;
 
-use cellc::import::parse_dataset;
-use cellc::milp::SolveStatus;
 use cellc::model::cyclic::CyclicCell;
-use cellc::schedule::cyclic::{self, AnytimeLimits, CyclicOptions, CyclicResult};
+use cellc::{AnytimeLimits, CyclicOptions, CyclicResult, SolveStatus, parse_dataset, solve_cyclic};
 
 fn instance(file: &str, k: usize) -> CyclicCell {
     let p = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -65,10 +63,10 @@ fn checked(r: &CyclicResult, what: &str) -> f64 {
 fn the_bound_lies_below_the_proven_optimum_and_the_search_comes_close_to_it() {
     for k in [2, 4] {
         let cell = instance("extra_small_cells.xml", k);
-        let whole = cyclic::solve(&cell, &CyclicOptions::default()).expect("solves");
+        let whole = solve_cyclic(&cell, &CyclicOptions::default()).expect("solves");
         assert_eq!(whole.status, SolveStatus::Optimal, "#{k} whole");
         assert!(!whole.anytime);
-        let r = cyclic::solve(&cell, &anytime(200, 1)).expect("solves");
+        let r = solve_cyclic(&cell, &anytime(200, 1)).expect("solves");
         assert!(r.anytime);
         checked(&r, "extra_small");
         // The bound is proven: never above the optimum of the whole MILP (within its gap).
@@ -97,12 +95,12 @@ fn the_bound_lies_below_the_proven_optimum_and_the_search_comes_close_to_it() {
 #[test]
 fn the_same_result_at_one_and_two_threads_under_a_work_limit() {
     let cell = instance("extra_small_cells.xml", 4);
-    let one = cyclic::solve(&cell, &anytime(12, 1)).expect("solves");
+    let one = solve_cyclic(&cell, &anytime(12, 1)).expect("solves");
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build()
         .expect("pool");
-    let two = pool.install(|| cyclic::solve(&cell, &anytime(12, 2)).expect("solves"));
+    let two = pool.install(|| solve_cyclic(&cell, &anytime(12, 2)).expect("solves"));
     checked(&one, "one thread");
     assert_eq!(one.schedule, two.schedule);
     assert_eq!(one.objective.to_bits(), two.objective.to_bits());
@@ -116,69 +114,11 @@ fn a_generated_five_robot_cell_gets_a_checked_schedule_and_a_bound() {
     assert_eq!(cell.robots.len(), 5);
     let mut opts = anytime(24, 2);
     opts.anytime.final_nodes = 0;
-    let r = cyclic::solve(&cell, &opts).expect("solves");
+    let r = solve_cyclic(&cell, &opts).expect("solves");
     assert!(r.anytime, "the cell is large: {:?}", r.size);
     let energy = checked(&r, "small_cells #0");
     // The bound (the robots' own optima summed) is within 5 % of the schedule.
     assert!(r.bound >= 0.95 * energy, "{} vs {energy}", r.bound);
-}
-
-/// The robots' own optima (each robot's MILP alone, every other robot's columns dropped) as one
-/// solution of the cell's MILP.
-fn own_optima(c: &cyclic::compile::CyclicCompiled) -> Vec<f64> {
-    use cellc::milp::Keep;
-    let owner = c.owners();
-    let robots = owner.iter().flatten().max().map_or(0, |r| r + 1);
-    let mut x = vec![0.0; c.problem.columns.len()];
-    for r in 0..robots {
-        let keep: Vec<Keep> = (owner.iter())
-            .map(|&o| {
-                if o == Some(r) {
-                    Keep::Free
-                } else {
-                    Keep::Dropped
-                }
-            })
-            .collect();
-        let sub = c.problem.restrict(&keep);
-        let o = cellc::milp::SolveOptions {
-            gap: 1e-2,
-            ..Default::default()
-        };
-        let sol = sub
-            .problem
-            .solve_limited(&o, &[], Some(100))
-            .expect("solves");
-        let y = sub.lift(&sol.values, &keep, &[]);
-        for j in (0..x.len()).filter(|&j| owner[j] == Some(r)) {
-            x[j] = y[j];
-        }
-    }
-    x
-}
-
-#[test]
-fn the_order_search_meets_every_time_lag_of_an_eight_robot_cell_as_the_milp_states_it() {
-    use cyclic::tours::{TourSearch, plan_of};
-    let cell = instance("generated/medium_cells.xml", 0);
-    assert_eq!(cell.robots.len(), 8);
-    let c = cyclic::compile::compile(&cell, (&CyclicOptions::default()).into()).expect("compiles");
-    let own = own_optima(&c);
-    let plan = plan_of(&cell, &c, &own).expect("every robot has an order");
-    let mut search = TourSearch::new(&cell);
-    // The robots' own orders miss the lags between them; the search meets them all.
-    assert!(search.faults(&plan) + usize::from(search.lambda(&plan) > 0.0) > 0);
-    let found = search.search(plan, 100_000, false, &|| false);
-    assert_eq!((found.faults, found.lambda), (0, 0.0), "{found:?}");
-    // Its timing, put into the MILP as compiled (C1–C6, a formulation written apart from the
-    // search's constraint graph), breaks no row but the collisions' and the energies'.
-    let x = search.solution(&c, &found.plan).expect("a timing");
-    let mut p = c.problem.clone();
-    p.rows
-        .retain(|r| !r.name.starts_with("col_") && !r.name.starts_with("pwl["));
-    let (worst, row) = p.max_violation(&x);
-    assert!(worst <= 1e-6, "{row}: {worst}");
-    assert!(p.rows.iter().any(|r| r.name.starts_with("lag[")));
 }
 
 #[test]
@@ -189,7 +129,7 @@ fn an_eight_robot_cell_gets_a_checked_schedule_under_a_work_limit() {
     opts.anytime.plan_nodes = 1;
     opts.anytime.final_nodes = 0;
     opts.anytime.search_share = 0.0;
-    let r = cyclic::solve(&cell, &opts).expect("solves");
+    let r = solve_cyclic(&cell, &opts).expect("solves");
     assert!(r.anytime);
     let energy = checked(&r, "medium_cells #1");
     // The published heuristic's 60-s result on this instance (docs/benchmarks.md): 92 297.5 J.

@@ -11,11 +11,10 @@
 
 use std::path::{Path, PathBuf};
 
-use cellc::import::parse_dataset;
-use cellc::milp::SolveStatus;
+use cellc::SolveStatus;
 use cellc::model::PwlTolerance;
 use cellc::model::cyclic::CyclicCell;
-use cellc::schedule::cyclic::{self, CyclicOptions, CyclicResult};
+use cellc::{CyclicOptions, CyclicResult, parse_dataset};
 
 fn fixture(name: &str) -> String {
     let p = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -39,7 +38,7 @@ fn tight() -> CyclicOptions {
 }
 
 fn solved(cell: &CyclicCell, opts: &CyclicOptions) -> (CyclicResult, f64) {
-    let r = cyclic::solve(cell, opts).expect("solves");
+    let r = cellc::solve_cyclic(cell, opts).expect("solves");
     assert_eq!(r.status, SolveStatus::Optimal, "{}", cell.name);
     let check = r.check.clone().expect("a schedule");
     assert!(check.ok(), "{}: {:?}", cell.name, check.violations);
@@ -287,25 +286,25 @@ fn spatial_compatibility_forces_the_partner_location() {
 #[test]
 fn checker_rejects_a_broken_schedule() {
     let cell = collision_cell(9.0, false);
-    let r = cyclic::solve(&cell, &tight()).expect("solves");
+    let r = cellc::solve_cyclic(&cell, &tight()).expect("solves");
     let mut s = r.schedule.expect("schedule");
     // Back to the colliding location, with its movements: the collision across the period.
     s.statics[0][1].location = 0;
     s.dynamics[0][0].movement = Some(0);
     s.dynamics[0][1].movement = Some(0);
-    let c = cyclic::check(&cell, &s);
+    let c = cellc::check_cyclic(&cell, &s);
     assert!(
         c.violations.iter().any(|v| v.contains("collision")),
         "{:?}",
         c.violations
     );
     // A shifted start breaks the robot's cycle.
-    let mut s2 = cyclic::solve(&cell, &tight())
+    let mut s2 = cellc::solve_cyclic(&cell, &tight())
         .expect("solves")
         .schedule
         .expect("schedule");
     s2.statics[1][1].start += 0.5;
-    let c2 = cyclic::check(&cell, &s2);
+    let c2 = cellc::check_cyclic(&cell, &s2);
     assert!(
         c2.violations.iter().any(|v| v.contains("off the end")),
         "{:?}",

@@ -14,7 +14,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use cellc::milp::SolveStatus;
+use cellc::SolveStatus;
 use cellc::model::Scaling;
 use cellc::report::energy::EnergyDoc;
 use cellc::report::json::{Sweep, SweepPoint, SweepStatus};

@@ -19,12 +19,11 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use cellc::import::parse_dataset;
-use cellc::import::write::{Origin, to_cell};
-use cellc::lower::{AnyCell, load_any, load_any_str};
+use cellc::Span;
 use cellc::model::cyclic::CyclicCell;
-use cellc::schedule::cyclic::{self, CyclicOptions};
-use cellc::span::Span;
+use cellc::{AnyCell, load_any, load_any_str};
+use cellc::{CyclicOptions, parse_dataset};
+use cellc::{Origin, to_cell};
 
 mod common {
     pub mod replay;
@@ -144,8 +143,8 @@ fn every_fixture_lowers_back_to_its_model_and_optimum() {
                 );
             }
             let (x, y) = (
-                cyclic::solve(cell, &opts).unwrap(),
-                cyclic::solve(&back, &opts).unwrap(),
+                cellc::solve_cyclic(cell, &opts).unwrap(),
+                cellc::solve_cyclic(&back, &opts).unwrap(),
             );
             assert!(x.check.as_ref().is_some_and(|c| c.ok()), "{name}");
             assert!(y.check.as_ref().is_some_and(|c| c.ok()), "{name}");
@@ -187,10 +186,7 @@ fn a_hand_written_cell_is_the_model_of_its_dataset() {
 fn the_example_checks_solves_and_is_canonical() {
     let path = root().join("examples/cyclic/bench-hand-over.cell");
     let text = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(
-        cellc::format::format(&text, Default::default()).unwrap(),
-        text
-    );
+    assert_eq!(cellc::format_cell(&text, Default::default()).unwrap(), text);
     let Ok(AnyCell::Cyclic(cell, _)) = load_any(&path) else {
         panic!("the example does not lower")
     };
@@ -202,7 +198,7 @@ fn the_example_checks_solves_and_is_canonical() {
     assert_eq!(cell.lags[1].height, 1);
     assert_eq!(cell.compatibility[0].len(), 2);
     assert_eq!(cell.collisions.len(), 1);
-    let r = cyclic::solve(&cell, &CyclicOptions::default()).unwrap();
+    let r = cellc::solve_cyclic(&cell, &CyclicOptions::default()).unwrap();
     let check = r.check.unwrap();
     assert!(check.ok(), "{:?}", check.violations);
     // The figure docs/language.md quotes for it.
@@ -693,8 +689,7 @@ fn bad_input_is_a_positioned_diagnostic() {
         points_at(&text, &rendered, &at, needle);
     }
     // The commands of ordinary cells refuse a cyclic one, at the item that makes it cyclic.
-    let f =
-        cellc::lower::load_file(&root().join("tests/fixtures/cyclic/collision.cell")).unwrap_err();
+    let f = cellc::load_file(&root().join("tests/fixtures/cyclic/collision.cell")).unwrap_err();
     assert_eq!(f.errors[0].kind(), "cyclic-not-here");
     // On the command line: exit 1, the diagnostics on stderr.
     let o = cellc(&["check", "tests/fixtures/cyclic/collision.cell"]);
@@ -718,8 +713,8 @@ fn fmt_round_trips_cyclic_cells() {
         "stay   rest 0 s..20 s at a_home last;",
     )
     .replace("a.work -> b.work", "a.work->b.work");
-    let once = cellc::format::format(&text, Default::default()).unwrap();
-    let twice = cellc::format::format(&once, Default::default()).unwrap();
+    let once = cellc::format_cell(&text, Default::default()).unwrap();
+    let twice = cellc::format_cell(&once, Default::default()).unwrap();
     assert_eq!(once, twice);
     let canonical =
         std::fs::read_to_string(root().join("tests/fixtures/cyclic/collision.cell")).unwrap();
@@ -752,14 +747,14 @@ fn the_docs_examples_lower() {
     assert!(!blocks.is_empty(), "no ```cyclic block in docs/language.md");
     for b in &blocks {
         let c = cyclic_of("docs.cell", b);
-        let r = cyclic::solve(&c, &CyclicOptions::default()).unwrap();
+        let r = cellc::solve_cyclic(&c, &CyclicOptions::default()).unwrap();
         assert!(r.check.is_some_and(|c| c.ok()), "{b}");
     }
 }
 
 #[test]
 fn mutants_are_rejected_with_a_position_or_solve_to_finite_numbers() {
-    use cellc::milp::SolveOptions;
+    use cellc::SolveOptions;
     let opts = CyclicOptions {
         solver: SolveOptions {
             time_limit: Some(2.0),
@@ -774,10 +769,10 @@ fn mutants_are_rejected_with_a_position_or_solve_to_finite_numbers() {
     ] {
         let text = std::fs::read_to_string(root().join(file)).unwrap();
         for (what, m) in common::replay::mutants(&text, 240) {
-            let _ = cellc::format::format(&m, Default::default());
+            let _ = cellc::format_cell(&m, Default::default());
             match load_any_str(file, &m) {
                 Ok(AnyCell::Cyclic(cell, _)) => {
-                    let Ok(r) = cyclic::solve(&cell, &opts) else {
+                    let Ok(r) = cellc::solve_cyclic(&cell, &opts) else {
                         continue;
                     };
                     if let Some(c) = &r.check {

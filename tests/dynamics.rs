@@ -4,14 +4,14 @@
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
-use cellc::dynamics::{
-    self, Data, DynamicsError, PathCoefficients, RobotModel, gravity, mass_matrix, project, rnea,
-};
-use cellc::energy::{self, EnergyIntegrator};
+use cellc::EnergyIntegrator;
+use cellc::Span;
 use cellc::model::{
     self, DhConvention, DhLink, JointKind, Payload, PerJoint, Regeneration, RobotSource,
 };
-use cellc::span::Span;
+use cellc::{
+    Data, DynamicsError, PathCoefficients, RobotModel, gravity, mass_matrix, project, rnea,
+};
 use nalgebra::DMatrix;
 
 fn robot(source: RobotSource) -> model::Robot {
@@ -242,7 +242,7 @@ fn mass_matrix_times_acceleration_plus_bias_is_rnea() {
             let mut tau = vec![0.0; n];
             let mut h = vec![0.0; n];
             rnea(&m, &mut d, &q, &qd, &qdd, &mut tau);
-            dynamics::bias(&m, &mut d, &q, &qd, &mut h);
+            cellc::bias(&m, &mut d, &q, &qd, &mut h);
             mass_matrix(&m, &mut d, &q, &mut mm);
             let want: Vec<f64> = (0..n)
                 .map(|i| h[i] + (0..n).map(|j| mm[(i, j)] * qdd[j]).sum::<f64>())
@@ -473,18 +473,18 @@ fn motor_power_and_regeneration() {
     for (tau, qd) in [(30.0, 1.2), (-12.0, 0.7), (5.0, -2.0), (0.0, 1.0)] {
         let current = tau / (dr.torque_constant * dr.gear);
         let voltage = dr.resistance * current + dr.back_emf * dr.gear * qd;
-        let p = energy::joint_power(&dr, tau, qd);
+        let p = cellc::joint_power(&dr, tau, qd);
         assert!(
             (p - voltage * current).abs() <= 1e-12 * (voltage * current).abs().max(1.0),
             "eq. 7 vs V·I"
         );
     }
     let p = [30.0, -50.0, 5.0];
-    assert_eq!(energy::total_power(&p, Regeneration::Full), -15.0);
-    assert_eq!(energy::total_power(&p, Regeneration::Bus), 0.0);
-    assert_eq!(energy::total_power(&p, Regeneration::None), 35.0);
+    assert_eq!(cellc::total_power(&p, Regeneration::Full), -15.0);
+    assert_eq!(cellc::total_power(&p, Regeneration::Bus), 0.0);
+    assert_eq!(cellc::total_power(&p, Regeneration::None), 35.0);
     let p = [30.0, -10.0, 5.0];
-    assert_eq!(energy::total_power(&p, Regeneration::Bus), 25.0);
+    assert_eq!(cellc::total_power(&p, Regeneration::Bus), 25.0);
 }
 
 /// Holding power is sum R G² / (K_T² K_R²) from the gravity check value: recomputed here from
@@ -504,7 +504,7 @@ fn puma_holding_power() {
             j.drive.resistance * g * g / (k * k)
         })
         .sum();
-    let got = energy::holding_power(&m, &mut d, &q);
+    let got = cellc::holding_power(&m, &mut d, &q);
     assert!(
         (got - want).abs() <= 1e-4 * want,
         "holding {got} W vs {want} W"
@@ -534,8 +534,8 @@ fn energy_quadrature() {
     let t: Vec<f64> = (0..n).map(|k| 0.3 * k as f64).collect();
     let qs = vec![q.clone(); n];
     let zeros = vec![vec![0.0; 6]; n];
-    let e = energy::motion_energy(&m, &mut d, &t, &qs, &zeros, &zeros).unwrap();
-    let hold = energy::holding_power(&m, &mut d, &q) * 3.0;
+    let e = cellc::motion_energy(&m, &mut d, &t, &qs, &zeros, &zeros).unwrap();
+    let hold = cellc::holding_power(&m, &mut d, &q) * 3.0;
     for v in [e.full, e.bus, e.none] {
         assert!((v - hold).abs() <= 1e-12 * hold, "{v} vs {hold}");
     }
@@ -609,11 +609,11 @@ fn bad_models_are_errors() {
 
 #[test]
 fn builtin_names_match_dof() {
-    for name in dynamics::BUILTIN_NAMES {
+    for name in cellc::BUILTIN_NAMES {
         let m = RobotModel::from_robot(&builtin(name)).unwrap();
-        assert_eq!(Some(m.dof()), dynamics::builtin_dof(name), "{name}");
+        assert_eq!(Some(m.dof()), cellc::builtin_dof(name), "{name}");
     }
-    assert_eq!(dynamics::builtin_dof("nope"), None);
+    assert_eq!(cellc::builtin_dof("nope"), None);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -807,7 +807,7 @@ fn urdf_errors_are_clear() {
 // ---------------------------------------------------------------------------------------------
 // `cellc dynamics`.
 
-use cellc::cli::dynamics::{CsvError, evaluate_csv};
+use cellc::{CsvError, evaluate_csv};
 
 /// Two rows at rest: torques equal the published gravity load (5e-5 N·m), each joint's power is
 /// its holding power, and the energy of 0.5 s at rest is holding power × 0.5 s under every
@@ -842,7 +842,7 @@ fn csv_motion_at_rest() {
     );
     let mut d = Data::new(&m);
     let qv: Vec<f64> = q.split(',').map(|c| c.parse().unwrap()).collect();
-    let hold = energy::holding_power(&m, &mut d, &qv);
+    let hold = cellc::holding_power(&m, &mut d, &qv);
     assert!((row[13] - hold).abs() <= 1e-12 * hold);
     for regen in [Regeneration::Full, Regeneration::Bus, Regeneration::None] {
         let e = eval.energy.get(regen);
@@ -949,11 +949,11 @@ fn algorithms_do_not_allocate() {
         let before = allocations();
         for _ in 0..10 {
             rnea(&m, &mut d, &q, &qd, &qdd, &mut tau);
-            dynamics::bias(&m, &mut d, &q, &qd, &mut tau);
+            cellc::bias(&m, &mut d, &q, &qd, &mut tau);
             gravity(&m, &mut d, &q, &mut tau);
             mass_matrix(&m, &mut d, &q, &mut mm);
             project(&m, &mut d, &q, &qd, &qdd, &mut pc);
-            let _ = energy::holding_power(&m, &mut d, &q);
+            let _ = cellc::holding_power(&m, &mut d, &q);
         }
         assert_eq!(allocations() - before, 0, "{name}: heap allocations");
     }

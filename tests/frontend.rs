@@ -5,13 +5,13 @@
 
 use std::path::{Path, PathBuf};
 
-use cellc::diagnostic;
-use cellc::lower::error::{Duplicated, NameKind};
-use cellc::lower::{Error, load_file, load_str};
+use cellc::LowerError as Error;
 use cellc::model::{
     CycleBound, EnergyFunction, Node, OperationKind, Path as MPath, PerJoint, PwlTolerance,
     RobotSource, Scaling,
 };
+use cellc::{Duplicated, NameKind};
+use cellc::{load_file, load_str};
 
 fn settings() -> insta::Settings {
     let mut s = insta::Settings::clone_current();
@@ -105,7 +105,7 @@ fn invalid_fixtures() {
             }
             let source =
                 String::from_utf8_lossy(&std::fs::read(path).unwrap_or_default()).into_owned();
-            let rendered = diagnostic::render(&f.sources, &diags);
+            let rendered = cellc::render_diagnostics(&f.sources, &diags);
             insta::assert_snapshot!(printable(&format!(
                 "----- SOURCE\n{source}\n----- ERROR\n{rendered}"
             )));
@@ -134,7 +134,7 @@ fn warning_fixtures() {
             );
             let source = std::fs::read_to_string(path).unwrap_or_default();
             let diags: Vec<_> = warnings.iter().map(|w| w.to_diagnostic()).collect();
-            let rendered = diagnostic::render(&cell.sources, &diags);
+            let rendered = cellc::render_diagnostics(&cell.sources, &diags);
             insta::assert_snapshot!(format!(
                 "----- SOURCE\n{source}\n----- WARNING\n{rendered}\n----- SUMMARY\n{}",
                 cellc::report::summary::cell_summary(&cell)
@@ -197,10 +197,10 @@ fn formatting_is_idempotent_on_examples_and_fixtures() {
         let Ok(text) = String::from_utf8(bytes) else {
             continue;
         };
-        let Ok(once) = cellc::format::format(&text, Default::default()) else {
+        let Ok(once) = cellc::format_cell(&text, Default::default()) else {
             continue;
         };
-        let twice = cellc::format::format(&once, Default::default()).unwrap_or_else(|d| {
+        let twice = cellc::format_cell(&once, Default::default()).unwrap_or_else(|d| {
             panic!(
                 "{}: formatted text does not parse: {}",
                 p.display(),
@@ -236,7 +236,7 @@ fn formatting_is_idempotent_on_examples_and_fixtures() {
     for p in files.iter().filter(|p| p.starts_with("examples")) {
         let text = std::fs::read_to_string(p).unwrap();
         assert_eq!(
-            cellc::format::format(&text, Default::default()).unwrap(),
+            cellc::format_cell(&text, Default::default()).unwrap(),
             text,
             "{} is not in canonical layout",
             p.display()
@@ -402,7 +402,7 @@ fn relative_cycle_bound_and_minutes_are_distinct() {
     assert_eq!(of.settings.scaling, Scaling::None);
     let e = errors("cell { cycle <= 110% }");
     assert!(
-        matches!(&e[0], Error::WrongUnit { expected: cellc::units::Quantity::Time, unit, .. } if unit == "%"),
+        matches!(&e[0], Error::WrongUnit { expected: cellc::Quantity::Time, unit, .. } if unit == "%"),
         "{e:?}"
     );
 }
@@ -571,17 +571,17 @@ mod never_panics {
 
         #[test]
         fn arbitrary_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
-            let (text, _) = cellc::syntax::decode(&bytes);
+            let (text, _) = cellc::decode(&bytes);
             let _ = load_str("fuzz.cell", &text);
-            let _ = cellc::format::format(&text, Default::default());
+            let _ = cellc::format_cell(&text, Default::default());
         }
 
         #[test]
         fn token_soup(idx in proptest::collection::vec(0..PIECES.len(), 0..80)) {
             let text: String = idx.iter().map(|&i| PIECES[i]).collect::<Vec<_>>().join(" ");
             let _ = load_str("fuzz.cell", &text);
-            if let Ok(once) = cellc::format::format(&text, Default::default()) {
-                let twice = cellc::format::format(&once, Default::default());
+            if let Ok(once) = cellc::format_cell(&text, Default::default()) {
+                let twice = cellc::format_cell(&once, Default::default());
                 prop_assert_eq!(Some(&once), twice.as_ref().ok());
             }
         }
@@ -627,7 +627,7 @@ mod never_panics {
                 "]".repeat(n)
             );
             assert!(load_str("deep.cell", &text).is_err());
-            assert!(cellc::format::format(&text, Default::default()).is_err());
+            assert!(cellc::format_cell(&text, Default::default()).is_err());
             let braces = "{".repeat(n);
             assert!(load_str("deep.cell", &braces).is_err());
         }
@@ -643,10 +643,7 @@ mod never_panics {
         text.push_str("}\n");
         let (c, _) = load_str("big.cell", &text).unwrap();
         assert_eq!(c.operations.len(), 2000);
-        assert_eq!(
-            cellc::format::format(&text, Default::default()).unwrap(),
-            text
-        );
+        assert_eq!(cellc::format_cell(&text, Default::default()).unwrap(), text);
         // A long precedence chain is checked for cycles without recursion.
         let mut chain = String::from("robot a: puma560\n");
         for i in 0..5000 {
@@ -689,7 +686,7 @@ fn language_reference_examples_parse_and_lower() {
     assert!(blocks.len() >= 11, "only {} cell blocks", blocks.len());
     for (i, b) in blocks.iter().enumerate() {
         let name = format!("docs/example-{i}.cell");
-        if let Err(d) = cellc::syntax::parse(b, Default::default()) {
+        if let Err(d) = cellc::parse_syntax(b, Default::default()) {
             panic!("docs block {i} does not parse: {}\n{b}", d.message);
         }
         if !b.contains("include")

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 use std::time::Duration;
 
-use cellc::milp::SolveStatus;
+use cellc::SolveStatus;
 use cellc::report::json::Results;
 use common::cli::{cellc, kill, no_panic, root, stderr, tmp};
 
@@ -261,7 +261,7 @@ fn sigint_and_sigterm_during_a_solve_keep_the_incumbent_with_its_gap() {
         let r: Results = serde_json::from_slice(&o.stdout).expect("results on stdout");
         assert_eq!(
             r.solver.status,
-            SolveStatus::Stopped(cellc::milp::Limit::Interrupt)
+            SolveStatus::Stopped(cellc::Limit::Interrupt)
         );
         let gap = r.solver.gap.0;
         assert!(gap.is_finite() && gap > 0.0, "gap {gap}");
@@ -293,17 +293,14 @@ fn the_time_limit_bounds_the_whole_run() {
     let wall = t.elapsed().as_secs_f64();
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let r: Results = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(
-        r.solver.status,
-        SolveStatus::Stopped(cellc::milp::Limit::Time)
-    );
+    assert_eq!(r.solver.status, SolveStatus::Stopped(cellc::Limit::Time));
     assert!(wall < 2.45, "a 2 s limit took {wall:.2} s");
     let _ = std::fs::remove_file(&cell);
 }
 
 /// The rendered diagnostics of a cell that must not lower, checked to carry a position.
 fn rejected(name: &str, text: &str) -> String {
-    match cellc::lower::load_str(name, text) {
+    match cellc::load_str(name, text) {
         Ok(_) => panic!("{name} lowered:\n{text}"),
         Err(f) => {
             let diags = f.diagnostics();
@@ -311,7 +308,7 @@ fn rejected(name: &str, text: &str) -> String {
                 diags.iter().any(|d| d.primary.is_some()),
                 "{name}: no positioned diagnostic"
             );
-            cellc::diagnostic::render(&f.sources, &diags)
+            cellc::render_diagnostics(&f.sources, &diags)
         }
     }
 }
@@ -498,11 +495,8 @@ fn sampled_motions_beyond_the_joint_limits_are_rejected() {
 fn a_nan_power_stays_nan_and_is_not_zero_watts() {
     use cellc::model::Regeneration;
     for r in [Regeneration::Bus, Regeneration::None] {
-        assert!(
-            cellc::energy::total_power(&[1.0, f64::NAN], r).is_nan(),
-            "{r:?}"
-        );
-        assert_eq!(cellc::energy::total_power(&[-1.0, -2.0], r), 0.0);
+        assert!(cellc::total_power(&[1.0, f64::NAN], r).is_nan(), "{r:?}");
+        assert_eq!(cellc::total_power(&[-1.0, -2.0], r), 0.0);
     }
 }
 
@@ -555,7 +549,7 @@ fn control_characters_never_reach_the_terminal_or_the_svg() {
     );
     assert!(r.contains("control character"), "{r}");
     // What reaches a drawing is escaped whatever its source.
-    let (mut cell, _) = cellc::lower::load_str("one.cell", ONE_OF_EACH).unwrap();
+    let (mut cell, _) = cellc::load_str("one.cell", ONE_OF_EACH).unwrap();
     cell.name = "a\u{1b}[31m<b>&\u{0}".into();
     let svg = cellc::report::gantt::gantt_svg(&cell, &[0.0], &[1.0], 1.0, 1.0, &cell.name.clone());
     assert!(!svg.chars().any(|c| c.is_control() && c != '\n'), "{svg}");
@@ -674,9 +668,7 @@ fn replay_of_mutated_cells_ends_in_a_result_or_a_positioned_diagnostic() {
 
 #[test]
 fn the_files_grid_ranges_are_the_dps() {
-    use cellc::scaling::dp::DpModel;
-    assert_eq!(cellc::lower::MAX_DP_WORK, cellc::scaling::dp::MAX_WORK);
-    assert_eq!(cellc::lower::MAX_DP_MEMORY, cellc::scaling::dp::MAX_MEMORY);
+    use cellc::DpModel;
     let base = cellc::model::DpGrid::default();
     let cases: Vec<(&str, String, cellc::model::DpGrid)> = {
         let mut v = Vec::new();
@@ -758,7 +750,7 @@ fn the_files_grid_ranges_are_the_dps() {
         };
         let text =
             format!("cell \"g\" {{\n    dp {{\n        {block}\n    }}\n}}\nrobot a: puma560\n");
-        let file = cellc::lower::load_str("g.cell", &text);
+        let file = cellc::load_str("g.cell", &text);
         let dp = DpModel::check_grid(&grid);
         assert_eq!(
             file.is_ok(),
@@ -766,7 +758,7 @@ fn the_files_grid_ranges_are_the_dps() {
             "{key} {value}: the file says {}, the DP {:?}",
             match &file {
                 Ok(_) => "fine".to_string(),
-                Err(f) => cellc::diagnostic::render(&f.sources, &f.diagnostics()),
+                Err(f) => cellc::render_diagnostics(&f.sources, &f.diagnostics()),
             },
             dp
         );
@@ -860,11 +852,11 @@ fn a_robot_without_motions_draws_its_holding_power_when_idle() {
     assert!(o.status.success(), "{}", stderr(&o));
     let r: Results = serde_json::from_slice(&o.stdout).unwrap();
     // The gravity torques at home through the motor model (eq. 7 at rest), computed here.
-    let (cell, _) = cellc::lower::load_str("idle.cell", text).unwrap();
+    let (cell, _) = cellc::load_str("idle.cell", text).unwrap();
     let robot = &cell.robots[0];
-    let m = cellc::dynamics::RobotModel::from_robot(robot).unwrap();
-    let mut d = cellc::dynamics::Data::new(&m);
-    let p = cellc::energy::holding_power(&m, &mut d, robot.home.as_ref().unwrap());
+    let m = cellc::RobotModel::from_robot(robot).unwrap();
+    let mut d = cellc::Data::new(&m);
+    let p = cellc::holding_power(&m, &mut d, robot.home.as_ref().unwrap());
     assert!(p > 1.0, "holding power {p} W");
     // 9 s idle of the 10 s cycle.
     let idle = r.energy.idle_j.0;
@@ -928,7 +920,7 @@ fn at_most_a_hundred_diagnostics_are_shown_then_a_count() {
     }
     let r = rejected("many.cell", &text);
     let shown = r.lines().filter(|l| l.starts_with("error")).count();
-    assert_eq!(shown, cellc::diagnostic::MAX_SHOWN, "{r}");
+    assert_eq!(shown, cellc::MAX_DIAGNOSTICS_SHOWN, "{r}");
     assert!(
         r.contains("note: 200 more not shown (200 errors, 0 warnings)"),
         "{r}"
@@ -1064,10 +1056,7 @@ fn a_node_limit_stops_the_same_way_every_time() {
     let r: Results = serde_json::from_slice(&limited).unwrap();
     let best: Results = serde_json::from_slice(&run(&[])).unwrap();
     assert_eq!(best.solver.status, SolveStatus::Optimal);
-    assert_eq!(
-        r.solver.status,
-        SolveStatus::Stopped(cellc::milp::Limit::Nodes)
-    );
+    assert_eq!(r.solver.status, SolveStatus::Stopped(cellc::Limit::Nodes));
     let (obj, bound, opt) = (
         r.solver.objective_j.0,
         r.solver.best_bound_j.0,
@@ -1217,7 +1206,7 @@ fn a_grid_that_would_not_fit_in_memory_is_refused_before_it_runs() {
             ..DpGrid::default()
         };
         assert!(
-            cellc::scaling::dp::DpModel::check_grid(&g).is_ok(),
+            cellc::DpModel::check_grid(&g).is_ok(),
             "{n_tau}/{n_nu}/{n_t}"
         );
     }

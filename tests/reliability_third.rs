@@ -70,16 +70,16 @@ fn a_name_of_65536_characters_is_printed_and_written_without_a_panic() {
 /// those of the same instance with a short name plus a fixed amount per column and row.
 #[test]
 fn memory_for_names_does_not_grow_with_names_times_activities() {
-    use cellc::schedule::cyclic::{Pwl, compile};
+    use cellc::Pwl;
     let xml = std::fs::read_to_string(root("fuzz/corpus-seeds/dataset/extra-small-0.xml")).unwrap();
     let first = xml.find("<robot>").unwrap();
     let at = first + xml[first..].find("<name>").unwrap() + "<name>".len();
     let end = at + xml[at..].find("</name>").unwrap();
     let long_xml = format!("{}{}{}", &xml[..at], "R".repeat(190_000), &xml[end..]);
     let bytes = |text: &str| {
-        let data = cellc::import::parse_dataset("x.xml", text.to_string()).expect("parses");
+        let data = cellc::parse_dataset("x.xml", text.to_string()).expect("parses");
         let tol = Pwl::Tolerance(cellc::model::PwlTolerance::Relative(0.001));
-        let c = compile(&data.instances[0], tol).expect("compiles");
+        let c = cellc::compile_cyclic(&data.instances[0], tol).expect("compiles");
         let p = &c.problem;
         let cols: usize = p
             .columns
@@ -250,10 +250,10 @@ fn sigint_during_a_dataset_solve_keeps_the_instances_already_solved() {
 /// schedule the checker accepts, with the LP relaxation's bound.
 #[test]
 fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
-    use cellc::milp::{Interrupt, Limit, SolveOptions, SolveStatus};
-    use cellc::schedule::{self, Inputs, ScheduleOptions};
+    use cellc::{Inputs, ScheduleOptions};
+    use cellc::{Interrupt, Limit, SolveOptions, SolveStatus};
     let text = common::gen_cell::given_cell(5, 3, 3, 3, "110% min");
-    let (cell, _) = cellc::lower::load_str("gen.cell", &text).expect("lowers");
+    let (cell, _) = cellc::load_str("gen.cell", &text).expect("lowers");
     let inputs = Inputs::from_cell(&cell, &[], cellc::model::Scaling::Dynamic).unwrap();
     let interrupt = Interrupt::default();
     interrupt.request();
@@ -263,7 +263,7 @@ fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
         ..SolveOptions::default()
     }
     .into();
-    let s = schedule::solve(&cell, &inputs, None, &opts).expect("a schedule");
+    let s = cellc::solve(&cell, &inputs, None, &opts).expect("a schedule");
     assert_eq!(s.status, SolveStatus::Stopped(Limit::Interrupt));
     assert_eq!(s.min_cycle.status, SolveStatus::Stopped(Limit::Interrupt));
     assert!(s.check.ok(), "{:?}", s.check.violations);
@@ -275,7 +275,7 @@ fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
         ..SolveOptions::default()
     }
     .into();
-    let best = schedule::min_cycle(&cell, &inputs, &full).unwrap();
+    let best = cellc::min_cycle(&cell, &inputs, &full).unwrap();
     assert_eq!(best.status, SolveStatus::Optimal);
     assert!(best.seconds <= s.min_cycle.seconds + 1e-9);
     assert!(s.min_cycle.bound <= best.seconds + 1e-6);
@@ -285,7 +285,7 @@ fn an_interrupt_before_the_solves_keeps_the_minimum_cycle_schedule() {
         ..SolveOptions::default()
     }
     .into();
-    let at = schedule::solve_at(&cell, &inputs, s.bound, &best, &limited).unwrap();
+    let at = cellc::solve_at(&cell, &inputs, s.bound, &best, &limited).unwrap();
     assert!(at.check.ok());
     assert!(s.best_bound.is_finite() && s.best_bound <= at.objective + 1e-6);
     assert!(s.objective >= at.best_bound - 1e-6);
@@ -310,7 +310,7 @@ fn a_minimum_cycle_under_a_node_limit_says_what_is_proven() {
     assert!(proven <= found + 1e-9, "{proven} > {found}");
     assert_eq!(
         r.cycle.minimum_status,
-        cellc::milp::SolveStatus::Stopped(cellc::milp::Limit::Nodes)
+        cellc::SolveStatus::Stopped(cellc::Limit::Nodes)
     );
     let table = text(&o.stdout);
     assert!(table.contains("minimum cycle time at most"), "{table}");
@@ -318,16 +318,15 @@ fn a_minimum_cycle_under_a_node_limit_says_what_is_proven() {
     assert!(!table.contains("inf"), "{table}");
     // The true minimum, from the minimum-cycle MILP solved without limits.
     let (model, _) =
-        cellc::lower::load_str("n.cell", &std::fs::read_to_string(&cell).unwrap()).expect("lowers");
-    let inputs =
-        cellc::schedule::Inputs::from_cell(&model, &[], cellc::model::Scaling::None).unwrap();
-    let opts: cellc::schedule::ScheduleOptions = cellc::milp::SolveOptions {
+        cellc::load_str("n.cell", &std::fs::read_to_string(&cell).unwrap()).expect("lowers");
+    let inputs = cellc::Inputs::from_cell(&model, &[], cellc::model::Scaling::None).unwrap();
+    let opts: cellc::ScheduleOptions = cellc::SolveOptions {
         threads: Some(1),
         ..Default::default()
     }
     .into();
-    let mc = cellc::schedule::min_cycle(&model, &inputs, &opts).unwrap();
-    assert_eq!(mc.status, cellc::milp::SolveStatus::Optimal);
+    let mc = cellc::min_cycle(&model, &inputs, &opts).unwrap();
+    assert_eq!(mc.status, cellc::SolveStatus::Optimal);
     assert!(proven <= mc.seconds + 1e-6 && mc.seconds <= found + 1e-6);
     let _ = std::fs::remove_file(&cell);
     let _ = std::fs::remove_dir_all(&out);

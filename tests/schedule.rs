@@ -3,10 +3,10 @@
 //! compiler), the checker, infeasibility answers, LP determinism and snapshots, sweep
 //! monotonicity.
 
-use cellc::milp::{Limit, SolveOptions, SolveStatus};
 use cellc::model::*;
-use cellc::schedule::{self, Inputs, ScheduleError, ScheduleOptions};
-use cellc::span::{SourceMap, Span};
+use cellc::{Inputs, ScheduleError, ScheduleOptions};
+use cellc::{Limit, SolveOptions, SolveStatus};
+use cellc::{SourceMap, Span};
 
 /// A tiny builder for cells in code.
 struct B {
@@ -144,7 +144,7 @@ fn two_robots_one_zone_matches_closed_form() {
     b.cell.settings.pwl_tolerance = PwlTolerance::Relative(1e-4);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let s = schedule::solve(&cell, &inp, abs(10.0), &sched(&opts())).expect("solve");
+    let s = cellc::solve(&cell, &inp, abs(10.0), &sched(&opts())).expect("solve");
     assert_eq!(s.status, SolveStatus::Optimal);
     assert!(
         (s.min_cycle.seconds - 5.0).abs() < 1e-6,
@@ -271,7 +271,7 @@ fn brute_force(
         let lb = solved.objective_value();
         let durs: Vec<f64> = (0..n).map(|i| x[n + i]).collect();
         let starts: Vec<f64> = (0..n).map(|i| x[i]).collect();
-        let ub = schedule::check::energy(cell, inp, &starts, &durs, x[cyc]).total;
+        let ub = cellc::check::energy(cell, inp, &starts, &durs, x[cyc]).total;
         best_lb = best_lb.min(lb);
         best_ub = best_ub.min(ub);
     }
@@ -319,10 +319,10 @@ fn three_robots_two_zones_match_brute_force_over_all_orderings() {
             vec![tb.ops[0], *tb.ops.last().unwrap()],
         ), // R1: a | b
     ];
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
+    let mc = cellc::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
     for ratio in [1.0, 1.15, 1.4] {
         let bound = ratio * mc.seconds;
-        let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
+        let s = cellc::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
         assert_eq!(s.status, SolveStatus::Optimal);
         assert!(s.check.ok(), "{:?}", s.check.violations);
         let (lb, ub) = brute_force(&cell, &polys, &inp, bound, &pairs);
@@ -397,7 +397,7 @@ fn nonconvex_table_uses_incremental_binaries_and_finds_the_best_breakpoint() {
     let cell = b.cell;
     let mut inp = inputs(&cell);
     inp.home_power = vec![1.0, 0.0];
-    let s = schedule::solve(&cell, &inp, None, &sched(&opts())).expect("solve");
+    let s = cellc::solve(&cell, &inp, None, &sched(&opts())).expect("solve");
     assert!((s.min_cycle.seconds - 4.0).abs() < 1e-9);
     // One binary, at the one concave breakpoint (slope 3 then -0.5); the convex one (-7 then 3)
     // needs only the continuous order of the segments.
@@ -435,7 +435,7 @@ fn power_saving_mode_applies_only_to_long_enough_idle() {
     let mut inp = inputs(&cell);
     inp.home_power = vec![50.0, 0.0];
     inp.ops[0].hold_power_end = 40.0;
-    let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
+    let s = cellc::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
     assert!(s.check.ok(), "{:?}", s.check.violations);
     // Minimum cycle: x (6) then b (1) or y (3) after x: max(6 + 1, 6 + 3) = 9.
     assert!((s.min_cycle.seconds - 9.0).abs() < 1e-9);
@@ -459,7 +459,7 @@ fn bound_below_minimum_says_so_and_names_the_binding_zone() {
     b.task(r2, "t", vec![("b", poly(9.0, 0.0, 3.0, 15.0), vec![z])]);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let err = schedule::solve(&cell, &inp, abs(4.0), &sched(&opts())).unwrap_err();
+    let err = cellc::solve(&cell, &inp, abs(4.0), &sched(&opts())).unwrap_err();
     match &err {
         ScheduleError::BelowMinimum {
             bound,
@@ -470,7 +470,7 @@ fn bound_below_minimum_says_so_and_names_the_binding_zone() {
             assert!((minimum - 5.0).abs() < 1e-9);
             assert_eq!(
                 *binding,
-                Some(schedule::Binding::Zone {
+                Some(cellc::Binding::Zone {
                     zone: ZoneId(0),
                     minimum: 5.0
                 })
@@ -497,7 +497,7 @@ fn bound_below_a_precedence_chain_names_the_chain() {
     b.after(Node::Op(OpId(1)), Node::Op(OpId(0)), 1.0);
     let cell = b.cell;
     let inp = inputs(&cell);
-    let err = schedule::solve(&cell, &inp, abs(5.5), &sched(&opts())).unwrap_err();
+    let err = cellc::solve(&cell, &inp, abs(5.5), &sched(&opts())).unwrap_err();
     let ScheduleError::BelowMinimum {
         minimum, binding, ..
     } = &err
@@ -505,7 +505,7 @@ fn bound_below_a_precedence_chain_names_the_chain() {
         panic!("{err:?}")
     };
     assert!((minimum - 6.0).abs() < 1e-9);
-    let Some(schedule::Binding::Chain { ops, length, .. }) = binding else {
+    let Some(cellc::Binding::Chain { ops, length, .. }) = binding else {
         panic!("{binding:?}")
     };
     assert_eq!(ops, &vec![OpId(0), OpId(1)]);
@@ -529,7 +529,7 @@ fn relative_bound_below_100_percent_is_infeasible_with_the_minimum() {
         ratio: 0.9,
         span: Span::default(),
     });
-    let err = schedule::solve(&cell, &inp, bound, &sched(&opts())).unwrap_err();
+    let err = cellc::solve(&cell, &inp, bound, &sched(&opts())).unwrap_err();
     assert!(
         matches!(err, ScheduleError::BelowMinimum { minimum, .. } if (minimum - 2.0).abs() < 1e-9)
     );
@@ -585,11 +585,11 @@ fn sweep_energy_never_increases_with_the_bound_when_holding_power_is_zero() {
     let cell = generated(3, 2, 2, 2, 7);
     let inp = inputs(&cell);
     assert!(inp.home_power.iter().all(|&p| p == 0.0));
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
+    let mc = cellc::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
     let mut last = f64::INFINITY;
     for k in 0..8 {
         let bound = mc.seconds * (1.0 + 0.05 * k as f64);
-        let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
+        let s = cellc::solve_at(&cell, &inp, bound, &mc, &sched(&opts())).expect("solve");
         assert!(s.check.ok(), "{:?}", s.check.violations);
         // The MILP objective is exact for its PWL, so monotone up to the solver's gap.
         assert!(
@@ -605,10 +605,8 @@ fn sweep_energy_never_increases_with_the_bound_when_holding_power_is_zero() {
 fn lp_text_is_deterministic_and_snapshotted() {
     let cell = generated(2, 2, 2, 1, 3);
     let inp = inputs(&cell);
-    let c1 =
-        schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 20.0 }).expect("compile");
-    let c2 =
-        schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 20.0 }).expect("compile");
+    let c1 = cellc::compile(&cell, &inp, cellc::Goal::Energy { bound: 20.0 }).expect("compile");
+    let c2 = cellc::compile(&cell, &inp, cellc::Goal::Energy { bound: 20.0 }).expect("compile");
     let lp = c1.problem.to_lp();
     assert_eq!(lp, c2.problem.to_lp());
     assert_eq!(c1.problem.to_mps(), c2.problem.to_mps());
@@ -622,8 +620,7 @@ fn lp_file_read_back_by_highs_gives_the_same_optimum() {
     use std::ffi::CString;
     let cell = generated(2, 2, 2, 1, 5);
     let inp = inputs(&cell);
-    let c =
-        schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 25.0 }).expect("compile");
+    let c = cellc::compile(&cell, &inp, cellc::Goal::Energy { bound: 25.0 }).expect("compile");
     let ours = c.problem.solve(&opts()).expect("options");
     assert_eq!(ours.status, SolveStatus::Optimal);
     let dir = std::env::temp_dir().join(format!("cellc-lp-{}", std::process::id()));
@@ -661,7 +658,7 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
         time_limit: Some(0.05),
         ..opts()
     };
-    let mc = schedule::min_cycle(
+    let mc = cellc::min_cycle(
         &cell,
         &inp,
         &sched(&SolveOptions {
@@ -670,7 +667,7 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
         }),
     )
     .expect("min cycle");
-    match schedule::solve_at(&cell, &inp, 1.2 * mc.seconds, &mc, &sched(&o)) {
+    match cellc::solve_at(&cell, &inp, 1.2 * mc.seconds, &mc, &sched(&o)) {
         Ok(s) => {
             assert!(s.check.ok(), "{:?}", s.check.violations);
             assert!(s.best_bound <= s.objective + 1e-6);
@@ -683,7 +680,7 @@ fn time_limit_returns_the_best_schedule_not_an_error() {
     }
 }
 
-const TEN: schedule::generate::Shape = schedule::generate::Shape {
+const TEN: cellc::generate::Shape = cellc::generate::Shape {
     robots: 10,
     tasks: 3,
     ops: 5,
@@ -692,7 +689,7 @@ const TEN: schedule::generate::Shape = schedule::generate::Shape {
 
 #[test]
 fn generated_line_cell_has_the_stated_topology() {
-    use schedule::generate;
+    use cellc::generate;
     for seed in 1..=3 {
         let cell = generate::line(TEN, seed);
         let layout = generate::line_zone_robots(10, 8, seed);
@@ -757,7 +754,7 @@ fn generated_line_cell_has_the_stated_topology() {
 
 #[test]
 fn line_and_dense_cells_share_energy_functions_tasks_and_precedences() {
-    use schedule::generate;
+    use cellc::generate;
     let (line, dense) = (generate::line(TEN, 2), generate::cell(TEN, 2));
     assert_eq!(line.operations.len(), dense.operations.len());
     for (a, b) in line.operations.iter().zip(&dense.operations) {
@@ -782,243 +779,11 @@ fn line_and_dense_cells_share_energy_functions_tasks_and_precedences() {
 }
 
 #[test]
-fn lns_never_worsens_its_start_and_stays_feasible() {
-    use schedule::generate;
-    let cell = generate::line(
-        generate::Shape {
-            robots: 4,
-            tasks: 2,
-            ops: 4,
-            zones: 3,
-        },
-        1,
-    );
-    let inp = inputs(&cell);
-    let o = SolveOptions {
-        gap: 1e-6,
-        ..opts()
-    };
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
-    let bound = 1.1 * mc.seconds;
-    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
-    assert!(!c.disjunctions.is_empty());
-    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
-    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
-    let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default(), None)
-        .expect("options")
-        .expect("lns");
-    assert!(
-        l.objective <= l.initial + 1e-9,
-        "{} > {}",
-        l.objective,
-        l.initial
-    );
-    assert!(l.solves >= 2);
-    // Feasible for the MILP and for the independent checker.
-    let (viol, row) = c.problem.max_violation(&l.values);
-    assert!(viol < 1e-6, "{row}: {viol}");
-    let start: Vec<f64> = c.start.iter().map(|k| l.values[k.0]).collect();
-    let dur: Vec<f64> = c.dur.iter().map(|k| l.values[k.0]).collect();
-    let rep = schedule::check(&cell, &inp, bound, &start, &dur, l.values[c.cycle.0], 1e-6);
-    assert!(rep.ok(), "{:?}", rep.violations);
-    // Never below the proven optimum of the whole MILP.
-    let opt = c.problem.solve(&o).expect("options");
-    assert_eq!(opt.status, SolveStatus::Optimal);
-    assert!(
-        l.objective >= opt.objective * (1.0 - 1e-5),
-        "{} < {}",
-        l.objective,
-        opt.objective
-    );
-    // The pipeline's result from the LNS start is no worse than the LNS's.
-    let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
-    assert!(s.check.ok(), "{:?}", s.check.violations);
-    assert!(s.objective <= l.initial + 1e-6);
-}
-
-#[test]
-fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
-    use schedule::generate;
-    let cell = generate::line(
-        generate::Shape {
-            robots: 8,
-            tasks: 3,
-            ops: 5,
-            zones: 6,
-        },
-        1,
-    );
-    let inp = inputs(&cell);
-    let o = SolveOptions {
-        gap: 5e-2,
-        ..opts()
-    };
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
-    let bound = 1.1 * mc.seconds;
-    let c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
-    let n = c.disjunctions.len();
-    assert!(
-        n >= schedule::solve::LNS_MIN_DISJUNCTIONS,
-        "{n} order binaries"
-    );
-    let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
-    let warm = schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
-    let none = schedule::lns::LnsLimits {
-        passes: 0,
-        ..Default::default()
-    };
-    let first = schedule::lns::improve(&cell, &c, &warm, &o, &none, None)
-        .expect("options")
-        .expect("start completes");
-    assert_eq!(first.solves, 1);
-    let s = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
-    assert!(s.check.ok(), "{:?}", s.check.violations);
-    assert!(
-        s.objective <= first.objective + 1e-6,
-        "{} > {}",
-        s.objective,
-        first.objective
-    );
-    assert!(s.best_bound <= s.objective + 1e-6);
-    // Deterministic: the same cell gives the same schedule.
-    let again = schedule::solve_at(&cell, &inp, bound, &mc, &sched(&o)).expect("solve");
-    assert_eq!(s.objective.to_bits(), again.objective.to_bits());
-}
-
-#[test]
-fn pair_bounds_never_cut_off_the_optimum_of_small_cells() {
-    use schedule::generate;
-    let o = SolveOptions {
-        gap: 1e-7,
-        ..opts()
-    };
-    let mut zone_rows_seen = 0;
-    for (shape, seed) in [
-        (
-            generate::Shape {
-                robots: 4,
-                tasks: 2,
-                ops: 3,
-                zones: 3,
-            },
-            1,
-        ),
-        (
-            generate::Shape {
-                robots: 3,
-                tasks: 2,
-                ops: 3,
-                zones: 2,
-            },
-            2,
-        ),
-        // One zone for five robots: the dense cell gets a zone bound as well.
-        (
-            generate::Shape {
-                robots: 5,
-                tasks: 2,
-                ops: 2,
-                zones: 1,
-            },
-            3,
-        ),
-    ] {
-        for cell in [generate::line(shape, seed), generate::cell(shape, seed)] {
-            let inp = inputs(&cell);
-            let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
-            let bound = 1.1 * mc.seconds;
-            let goal = schedule::Goal::Energy { bound };
-            let mut c = schedule::compile(&cell, &inp, goal).expect("compile");
-            let opt = c.problem.solve(&o).expect("options");
-            assert_eq!(opt.status, SolveStatus::Optimal);
-            let rows = c.problem.rows.len();
-            let k = schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000)
-                .expect("options");
-            assert!(k >= 1, "{}: no pair shares a zone", cell.name);
-            assert_eq!(c.problem.rows.len(), rows + k);
-            let zone_users = (0..cell.robots.len())
-                .filter(|&r| {
-                    cell.operations
-                        .iter()
-                        .any(|op| op.robot.0 == r && !op.zones.is_empty())
-                })
-                .count();
-            let zone_rows = c.problem.rows[rows..]
-                .iter()
-                .filter(|r| r.name.starts_with("zone_bound["))
-                .count();
-            zone_rows_seen += zone_rows;
-            if shape.zones == 1 {
-                // Every zone operation is in the one zone: a bound iff four robots use it.
-                assert_eq!(
-                    zone_rows > 0,
-                    zone_users >= schedule::bound::ZONE_MIN_ROBOTS,
-                    "{}: {zone_rows} zone rows, {zone_users} robots in the zone",
-                    cell.name
-                );
-            }
-            // The optimum satisfies every pair row, and the optimum is unchanged.
-            let (viol, row) = c.problem.max_violation(&opt.values);
-            assert!(
-                viol < 1e-6 * (1.0 + opt.objective),
-                "{}: {row} by {viol}",
-                cell.name
-            );
-            let again = c.problem.solve(&o).expect("options");
-            assert!(
-                (again.objective - opt.objective).abs() < 1e-6 * opt.objective,
-                "{}: {} vs {}",
-                cell.name,
-                again.objective,
-                opt.objective
-            );
-        }
-    }
-    assert!(zone_rows_seen > 0, "no zone bound was exercised");
-}
-
-#[test]
-fn pair_bound_of_a_two_robot_cell_is_its_optimum() {
-    use schedule::generate;
-    let cell = generate::line(
-        generate::Shape {
-            robots: 2,
-            tasks: 2,
-            ops: 3,
-            zones: 1,
-        },
-        4,
-    );
-    let inp = inputs(&cell);
-    let o = SolveOptions {
-        gap: 1e-9,
-        ..opts()
-    };
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&o)).expect("min cycle");
-    let bound = 1.2 * mc.seconds;
-    let mut c = schedule::compile(&cell, &inp, schedule::Goal::Energy { bound }).expect("compile");
-    let opt = c.problem.solve(&o).expect("options");
-    let k =
-        schedule::bound::add_pair_bounds(&cell, &inp, &mut c, bound, &o, 10_000).expect("options");
-    assert_eq!(k, 1);
-    // The row holds with equality at the optimum: its right-hand side is the optimum less
-    // the constant part of the objective.
-    let row = c.problem.rows.last().expect("pair row");
-    let lhs: f64 = row.terms.iter().map(|&(k, a)| a * opt.values[k.0]).sum();
-    assert!(
-        (lhs - row.rhs).abs() < 1e-6 * (1.0 + opt.objective),
-        "{lhs} vs {}",
-        row.rhs
-    );
-}
-
-#[test]
 fn a_rejected_highs_option_is_an_error_naming_it() {
-    use cellc::milp::{HighsOption, SolveError};
+    use cellc::{HighsOption, SolveError};
     let cell = generated(2, 2, 2, 1, 5);
     let inp = inputs(&cell);
-    let c =
-        schedule::compile(&cell, &inp, schedule::Goal::Energy { bound: 25.0 }).expect("compile");
+    let c = cellc::compile(&cell, &inp, cellc::Goal::Energy { bound: 25.0 }).expect("compile");
     for (name, value) in [
         ("no_such_option", "1"),
         ("mip_rel_gap", "abc"),
@@ -1038,7 +803,7 @@ fn a_rejected_highs_option_is_an_error_naming_it() {
         assert_eq!(o.check(), Err(expected.clone()));
         assert_eq!(c.problem.solve(&o), Err(expected.clone()));
         assert_eq!(
-            schedule::solve(&cell, &inp, abs(25.0), &sched(&o)).unwrap_err(),
+            cellc::solve(&cell, &inp, abs(25.0), &sched(&o)).unwrap_err(),
             ScheduleError::Solver(expected)
         );
     }
@@ -1060,11 +825,11 @@ fn a_rejected_highs_option_is_an_error_naming_it() {
 fn a_node_limit_is_reported_as_a_node_limit_not_a_time_limit() {
     let cell = generated(6, 3, 3, 4, 11);
     let inp = inputs(&cell);
-    let mc = schedule::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
-    let goal = schedule::Goal::Energy {
+    let mc = cellc::min_cycle(&cell, &inp, &sched(&opts())).expect("min cycle");
+    let goal = cellc::Goal::Energy {
         bound: 1.2 * mc.seconds,
     };
-    let c = schedule::compile(&cell, &inp, goal).expect("compile");
+    let c = cellc::compile(&cell, &inp, goal).expect("compile");
     let sol = c
         .problem
         .solve_limited(&opts(), &[], Some(1))
@@ -1104,7 +869,7 @@ fn the_checker_reports_every_kind_of_violation() {
     // the bound of 3 s.
     let start = [-1.0, 1.0, 1.5, 0.5];
     let dur = [3.0, 1.0, 1.0, 1.0];
-    let r = schedule::check(&cell, &inp, 3.0, &start, &dur, 4.0, 1e-9);
+    let r = cellc::check(&cell, &inp, 3.0, &start, &dur, 4.0, 1e-9);
     let expect = [
         "duration of R1.a is 3.000000 s, outside [1.000000, 2.000000] s",
         "R1.a starts before the cycle (-1.000000 s)",
@@ -1145,7 +910,7 @@ fn idle_power_given_per_pose_and_mode() {
         (" (brakes 1 W)", " (brakes 0.5 W)", 3.5),
     ] {
         let t = text(op_modes, home_modes);
-        let (cell, _) = match cellc::lower::load_str("idle.cell", &t) {
+        let (cell, _) = match cellc::load_str("idle.cell", &t) {
             Ok(l) => l,
             Err(f) => panic!("does not lower:\n{t}\n{}", f.render()),
         };
@@ -1154,7 +919,7 @@ fn idle_power_given_per_pose_and_mode() {
             (inp.ops[0].hold_power_end, inp.home_power.clone()),
             (40.0, vec![50.0, 0.0])
         );
-        let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
+        let s = cellc::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
         assert!(s.check.ok(), "{:?}", s.check.violations);
         assert!(
             (s.objective - expect).abs() < 1e-6 && (s.check.energy.total - expect).abs() < 1e-6,
@@ -1163,7 +928,7 @@ fn idle_power_given_per_pose_and_mode() {
             s.check.energy.total
         );
         // The formatter keeps both clauses.
-        let f = cellc::format::format(&t, Default::default()).expect("formats");
+        let f = cellc::format_cell(&t, Default::default()).expect("formats");
         assert!(f.contains(&format!("idle 40 W{op_modes}")), "{f}");
     }
 }
@@ -1181,13 +946,13 @@ fn a_flexible_hold_may_be_spent_in_a_power_saving_mode() {
                 task R1.t {\n    hold w 1 s .. 8 s at 50 W idle 50 W (brakes 2 W)\n    hold b 1 s at 0 W\n}\n\
                 task R2.u {\n    hold x 6 s at 0 W\n}\n\
                 precedence R1.b after R2.x\n";
-    let (cell, _) = match cellc::lower::load_str("flexible.cell", text) {
+    let (cell, _) = match cellc::load_str("flexible.cell", text) {
         Ok(l) => l,
         Err(f) => panic!("does not lower:\n{text}\n{}", f.render()),
     };
     let inp = inputs(&cell);
     assert_eq!((inp.ops[0].min, inp.ops[0].max), (1.0, 8.0));
-    let s = schedule::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
+    let s = cellc::solve(&cell, &inp, abs(9.0), &sched(&opts())).expect("solve");
     assert!(s.check.ok(), "{:?}", s.check.violations);
     assert!(
         (s.objective - 16.0).abs() < 1e-6 && (s.check.energy.total - 16.0).abs() < 1e-6,

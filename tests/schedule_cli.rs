@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use cellc::milp::SolveStatus;
+use cellc::SolveStatus;
 use cellc::model::Scaling;
 use cellc::report::json::{self, OpKind, Results};
 

@@ -10,7 +10,7 @@ use libfuzzer_sys::fuzz_target;
 mod replay;
 
 fuzz_target!(|data: &[u8]| {
-    let (text, _) = cellc::syntax::decode(data);
+    let (text, _) = cellc::decode(data);
     match replay::cyclic_front("fuzz.cell", &text) {
         Ok(Some(cell)) => {
             if let Err(e) = replay::cyclic_pipeline(&cell) {

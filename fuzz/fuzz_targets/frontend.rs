@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 mod replay;
 
 fuzz_target!(|data: &[u8]| {
-    let (text, _) = cellc::syntax::decode(data);
+    let (text, _) = cellc::decode(data);
     if let Err(e) = replay::front("fuzz.cell", &text) {
         panic!("{e}");
     }

@@ -9,7 +9,7 @@ use libfuzzer_sys::fuzz_target;
 mod replay;
 
 fuzz_target!(|data: &[u8]| {
-    let (text, _) = cellc::syntax::decode(data);
+    let (text, _) = cellc::decode(data);
     match replay::front("fuzz.cell", &text) {
         Ok(replay::Front::Cell(cell)) => {
             if let Err(e) = replay::pipeline(&cell) {

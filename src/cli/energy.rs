@@ -11,7 +11,6 @@ use super::{CliError, CmdResult};
 use cellc::model::{DpGrid, EnergyMethod, OpId};
 use cellc::report::energy_table as energy_report;
 use cellc::{EnergyCurves, OperationScaling};
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// DP grid overrides shared by `energy`, `study` and `trajectory --duration`.

@@ -890,3 +890,13 @@ fn lower_solver(lw: &mut Lower, p: &ast::Property, s: &mut Settings) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    /// The file's DP limits are the DP's own: a grid that lowers is one the DP accepts.
+    #[test]
+    fn the_files_dp_limits_are_the_dps() {
+        assert_eq!(super::MAX_DP_WORK, crate::scaling::dp::MAX_WORK);
+        assert_eq!(super::MAX_DP_MEMORY, crate::scaling::dp::MAX_MEMORY);
+    }
+}

@@ -23,7 +23,7 @@ mod restrict;
 mod solve;
 
 pub use expr::{Constraint, Expr};
-pub use restrict::{Keep, SubProblem};
+pub use restrict::Keep;
 pub use solve::{
     HighsOption, Interrupt, Limit, LogSink, MilpSolution, SolveError, SolveOptions, SolveStatus,
 };

@@ -45,8 +45,6 @@ use arc::ArcStep;
 pub use arc::SUBSTEPS as ARC_SUBSTEPS;
 pub use linear::Linear;
 
-/// Most Gauss–Legendre nodes per piece (a step without breakpoints is one piece).
-pub const NQ: usize = super::quad::MAX_NODES;
 use super::quad::{GL2, GL3, GL4};
 
 /// Cost of an unreachable state; finite so that the inner loop never meets `inf − inf`.
@@ -343,7 +341,7 @@ struct Span {
     cell: u32,
     /// Sample intervals (≥ 1).
     cells: u32,
-    /// Gauss–Legendre nodes on it, 2..=NQ.
+    /// Gauss–Legendre nodes on it, 2..=[`super::quad::MAX_NODES`].
     nq: u8,
 }
 
@@ -815,7 +813,6 @@ impl CostTables {
 }
 
 /// The grading of the refinement runs' ν grid, defined beside [`crate::model::DpGrid`].
-pub use crate::model::NU_GRADING;
 
 /// The ν grid: `N_ν` points from 0 to 1, increasing, `1 − (1 − j/(N_ν − 1))^grading`.
 pub fn nu_grid(n: usize, grading: f64) -> Vec<f64> {

@@ -27,6 +27,9 @@ pub mod quad;
 pub mod timing;
 pub mod trace;
 
+#[cfg(test)]
+mod tests;
+
 use std::borrow::Cow;
 
 use rayon::prelude::*;
@@ -39,7 +42,7 @@ use dp::{DpData, DpError, DpModel, Linear};
 use exact::barrier::{Barrier, CurveOptions, CurvePoint};
 use exact::{ExactModel, ExactOptions};
 use projected::SampleError;
-pub use projected::{RowScratch, joint_drives, path_samples, project_rows};
+pub use projected::path_samples;
 
 /// Energy functions of one motion operation on a common t_f grid.
 #[derive(Debug, Clone, PartialEq)]

@@ -6,6 +6,7 @@
 
 /// The most nodes a rule has.
 pub const MAX_NODES: usize = 4;
+const _: () = assert!(MAX_NODES == X4.len());
 
 const X1: [f64; 1] = [0.5];
 const W1: [f64; 1] = [1.0];

@@ -29,17 +29,7 @@ use super::input::Inputs;
 
 /// The sub-cell of the robots `keep` (in the cell's order): their operations, tasks, and the
 /// precedences between them; zones and settings unchanged. Inputs restricted alike, each
-/// operation's longest duration capped at `dur_max[op]`.
-pub fn sub_cell(
-    cell: &Cell,
-    inputs: &Inputs,
-    keep: &[RobotId],
-    dur_max: &[f64],
-) -> Option<(Cell, Inputs)> {
-    sub_cell_in(cell, inputs, keep, None, dur_max)
-}
-
-/// [`sub_cell`], keeping only the bookings of zone `zone` when given (the other zones' exclusions
+/// operation's longest duration capped at `dur_max[op]`. Only the bookings of zone `zone` are kept when given (the other zones' exclusions
 /// dropped: a further relaxation).
 pub fn sub_cell_in(
     cell: &Cell,

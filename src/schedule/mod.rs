@@ -24,9 +24,12 @@ pub mod lns;
 pub mod pwl;
 pub mod solve;
 
+#[cfg(test)]
+mod tests;
+
 pub use check::{CheckReport, EnergyBreakdown, check};
 pub use compile::{Compiled, Goal, compile};
-pub use input::{Inputs, MotionCurves, OpEnergy, OpInput};
+pub use input::{Inputs, MotionCurves, OpEnergy};
 pub use solve::{MinCycle, OpResult, Schedule, ScheduleOptions, min_cycle, solve, solve_at};
 
 use crate::diagnostic::Diagnostic;

@@ -25,6 +25,9 @@ pub mod sampled;
 pub mod spline;
 pub mod toppra;
 
+#[cfg(test)]
+mod tests;
+
 use std::fmt;
 
 use crate::diagnostic::Diagnostic;

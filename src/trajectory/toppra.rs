@@ -97,6 +97,7 @@ impl Problem {
     }
 
     /// The rows of grid point `i`, mutable.
+    #[cfg(test)]
     pub fn rows_at_mut(&mut self, i: usize) -> &mut [Row] {
         &mut self.rows[i * self.rows_per_point..(i + 1) * self.rows_per_point]
     }

@@ -6,7 +6,7 @@
 #![allow(dead_code)]
 
 use cellc::model::{Cell, DpGrid, OperationKind, Scaling};
-use cellc::schedule::{self, Inputs, ScheduleOptions};
+use cellc::{Inputs, ScheduleOptions};
 
 /// What the front end made of a text.
 pub enum Front {
@@ -19,15 +19,15 @@ pub enum Front {
 /// Parses, lowers and formats `text` (named `name`, its includes and files read relative to
 /// it). `Err` when a rejection has no positioned diagnostic.
 pub fn front(name: &str, text: &str) -> Result<Front, String> {
-    let _ = cellc::format::format(text, cellc::span::FileId(0));
-    match cellc::lower::load_str(name, text) {
+    let _ = cellc::format_cell(text, cellc::FileId(0));
+    match cellc::load_str(name, text) {
         Ok((cell, _)) => {
             let _ = cellc::report::summary::cell_summary(&cell);
             Ok(Front::Cell(Box::new(cell)))
         }
         Err(f) => {
             let diags = f.diagnostics();
-            let _ = cellc::diagnostic::render(&f.sources, &diags);
+            let _ = cellc::render_diagnostics(&f.sources, &diags);
             if diags.iter().any(|d| d.primary.is_some()) {
                 Ok(Front::Rejected)
             } else {
@@ -62,7 +62,7 @@ pub fn pipeline(cell: &Cell) -> Result<(), String> {
     }
     let mut grid = SMALL_GRID;
     grid.nu_grading = cell.settings.dp.nu_grading;
-    let Ok(curves) = cellc::scaling::cell_energy_with(cell, grid, &|| {}) else {
+    let Ok(curves) = cellc::cell_energy_with(cell, grid, &|| {}) else {
         return Ok(());
     };
     for (i, c) in curves.iter().enumerate() {
@@ -77,19 +77,23 @@ pub fn pipeline(cell: &Cell) -> Result<(), String> {
     let Ok(inputs) = Inputs::from_cell(cell, &curves, Scaling::Dynamic) else {
         return Ok(());
     };
-    let opts: ScheduleOptions = cellc::milp::SolveOptions {
+    let opts: ScheduleOptions = cellc::SolveOptions {
         time_limit: Some(2.0),
         ..Default::default()
     }
     .into();
-    let Ok(mc) = schedule::min_cycle(cell, &inputs, &opts) else {
+    let Ok(mc) = cellc::min_cycle(cell, &inputs, &opts) else {
         return Ok(());
     };
     if !(mc.seconds.is_finite() && mc.seconds >= 0.0) {
         return Err(format!("minimum cycle {}", mc.seconds));
     }
-    let bound = schedule::compile::bound_seconds(cell.settings.cycle, mc.seconds);
-    let Ok(s) = schedule::solve_at(cell, &inputs, bound, &mc, &opts) else {
+    let bound = match cell.settings.cycle {
+        None => mc.seconds,
+        Some(cellc::CycleBound::Absolute { seconds, .. }) => seconds,
+        Some(cellc::CycleBound::RelativeToMinimum { ratio, .. }) => ratio * mc.seconds,
+    };
+    let Ok(s) = cellc::solve_at(cell, &inputs, bound, &mc, &opts) else {
         return Ok(());
     };
     let motions = cell
@@ -213,20 +217,17 @@ pub fn cyclic_front(
     name: &str,
     text: &str,
 ) -> Result<Option<cellc::model::cyclic::CyclicCell>, String> {
-    let _ = cellc::format::format(text, cellc::span::FileId(0));
-    match cellc::lower::load_any_str(name, text) {
-        Ok(cellc::lower::AnyCell::Cyclic(cell, _)) => Ok(Some(cell)),
-        Ok(cellc::lower::AnyCell::Ordinary(..)) => Ok(None),
+    let _ = cellc::format_cell(text, cellc::FileId(0));
+    match cellc::load_any_str(name, text) {
+        Ok(cellc::AnyCell::Cyclic(cell, _)) => Ok(Some(cell)),
+        Ok(cellc::AnyCell::Ordinary(..)) => Ok(None),
         Err(f) => positioned(&f.sources, &f.diagnostics()).map(|()| None),
     }
 }
 
 /// `Ok` when at least one of `diags` points into the sources (rendering them on the way).
-fn positioned(
-    sources: &cellc::span::SourceMap,
-    diags: &[cellc::diagnostic::Diagnostic],
-) -> Result<(), String> {
-    let _ = cellc::diagnostic::render(sources, diags);
+fn positioned(sources: &cellc::SourceMap, diags: &[cellc::Diagnostic]) -> Result<(), String> {
+    let _ = cellc::render_diagnostics(sources, diags);
     if diags.iter().any(|d| d.primary.is_some()) {
         Ok(())
     } else {
@@ -245,23 +246,22 @@ pub fn dataset_front(
     text: &str,
     max: usize,
 ) -> Result<Vec<cellc::model::cyclic::CyclicCell>, String> {
-    use cellc::import::write;
-    let data = match cellc::import::parse_dataset(name, text.to_string()) {
+    let data = match cellc::parse_dataset(name, text.to_string()) {
         Ok(d) => d,
         Err(e) => return positioned(&e.sources, &e.diagnostics).map(|()| Vec::new()),
     };
     for (k, cell) in data.instances.iter().take(max).enumerate() {
-        let origin = write::Origin {
+        let origin = cellc::Origin {
             file: name.to_string(),
             index: k,
-            ..write::Origin::default()
+            ..cellc::Origin::default()
         };
-        let Ok(cell_text) = write::to_cell(cell, &origin) else {
+        let Ok(cell_text) = cellc::to_cell(cell, &origin) else {
             continue;
         };
         match cyclic_front("imported.cell", &cell_text)? {
             Some(back) => {
-                let diff = write::differences(&write::as_written(cell), &back);
+                let diff = cellc::differences(&cellc::as_written(cell), &back);
                 if !diff.is_empty() {
                     return Err(format!("instance {k} reads back differently: {diff:?}"));
                 }
@@ -278,7 +278,7 @@ pub const MAX_CYCLIC_ACTIVITIES: usize = 120;
 /// A bounded solve of a cyclic cell (2 s): errors are values; a schedule's energy, objective
 /// and bound must be finite, the energy not negative, and the checker must accept it.
 pub fn cyclic_pipeline(cell: &cellc::model::cyclic::CyclicCell) -> Result<(), String> {
-    use cellc::schedule::cyclic::{CyclicOptions, solve};
+    use cellc::{CyclicOptions, solve_cyclic as solve};
     let acts: usize = cell
         .robots
         .iter()

@@ -19,4 +19,4 @@ pub mod model;
 
 pub use super::timing::Timing;
 pub use clarabel::ExactSolution;
-pub use model::{ExactError, ExactModel, ExactOptions, ExactPath};
+pub use model::{ExactError, ExactModel, ExactOptions};

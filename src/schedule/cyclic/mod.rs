@@ -24,6 +24,9 @@ pub mod check;
 pub mod compile;
 pub mod tours;
 
+#[cfg(test)]
+mod tests;
+
 pub use anytime::{AnytimeLimits, TracePoint};
 pub use check::{CyclicCheck, check};
 pub use compile::{CyclicCompiled, Pwl, compile};

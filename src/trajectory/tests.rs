@@ -1,14 +1,15 @@
 //! Reference trajectories against independent facts: closed-form rest-to-rest times, the
 //! velocity-only bound, every limit along the sampled output, grid convergence, and errors.
 
-use cellc::dynamics::{self, RobotModel};
-use cellc::model::{
+use crate::RobotModel;
+use crate::model::{
     Cell, DhConvention, DhLink, DurationBounds, JointKind, Limits, OpId, Operation, OperationKind,
     Path, PerJoint, Robot, RobotId, RobotSource, Settings, Task, TaskId,
 };
-use cellc::span::{SourceMap, Span};
-use cellc::trajectory::constraints::{JointBounds, PathSamples};
-use cellc::trajectory::{self, ErrorKind, Reference, Solver, export};
+use crate::trajectory::constraints::{JointBounds, PathSamples};
+use crate::trajectory::{self, export};
+use crate::{ErrorKind, Reference, Solver};
+use crate::{SourceMap, Span};
 
 fn robot(source: RobotSource, limits: Limits) -> Robot {
     Robot {
@@ -107,7 +108,7 @@ fn waypoints(points: Vec<Vec<f64>>) -> Path {
 fn solve(robot: Robot, points: Vec<Vec<f64>>, topp: usize) -> (Reference, RobotModel) {
     let model = RobotModel::from_robot(&robot).unwrap();
     let c = cell(robot, waypoints(points), topp);
-    let r = trajectory::reference(&c, OpId(0), &model).unwrap();
+    let r = crate::reference(&c, OpId(0), &model).unwrap();
     (r, model)
 }
 
@@ -122,7 +123,7 @@ fn single_joint_time(length: f64, v: f64, a: f64, points: usize) -> f64 {
         acceleration: a,
         torque: f64::INFINITY,
     }];
-    trajectory::parametrize(&path, &bounds, &mut Solver::default())
+    crate::parametrize(&path, &bounds, &mut Solver::default())
         .unwrap()
         .duration()
 }
@@ -191,7 +192,7 @@ fn velocity_only_is_length_over_speed() {
         .collect();
     for points in [11, 101, 1001] {
         let path = PathSamples::uniform(&spline, points);
-        let t = trajectory::parametrize(&path, &bounds, &mut Solver::default())
+        let t = crate::parametrize(&path, &bounds, &mut Solver::default())
             .unwrap()
             .duration();
         let n = (points - 1) as f64;
@@ -207,7 +208,7 @@ fn velocity_only_is_length_over_speed() {
 /// every `dt` and at its own samples.
 fn worst_ratios(r: &Reference, m: &RobotModel, dt: f64) -> [f64; 3] {
     let dof = m.dof();
-    let mut data = dynamics::Data::new(m);
+    let mut data = crate::Data::new(m);
     let (mut q, mut qd, mut qdd, mut tau) = (
         vec![0.0; dof],
         vec![0.0; dof],
@@ -221,7 +222,7 @@ fn worst_ratios(r: &Reference, m: &RobotModel, dt: f64) -> [f64; 3] {
         .chain(r.tau.iter().copied());
     for t in times {
         r.eval(t, &mut q, &mut qd, &mut qdd);
-        dynamics::rnea(m, &mut data, &q, &qd, &qdd, &mut tau);
+        crate::rnea(m, &mut data, &q, &qd, &qdd, &mut tau);
         for (j, joint) in m.joints.iter().enumerate() {
             let l = joint.limits;
             worst[0] = worst[0].max(qd[j].abs() / l.velocity);
@@ -331,7 +332,7 @@ fn holding_torque_beyond_the_limit_names_joint_and_position() {
     let model_robot = puma(3.0, 8.0, Some(0.1));
     let m = RobotModel::from_robot(&model_robot).unwrap();
     let c = cell(model_robot, waypoints(puma_path()), 100);
-    let e = trajectory::reference(&c, OpId(0), &m).unwrap_err();
+    let e = crate::reference(&c, OpId(0), &m).unwrap_err();
     assert_eq!(e.op, "r.move");
     match &e.kind {
         ErrorKind::TorqueAtStandstill {
@@ -366,7 +367,7 @@ fn equal_waypoints_are_an_error_at_their_span() {
         spans: spans.clone(),
     };
     let c = cell(r, path, 50);
-    let e = trajectory::reference(&c, OpId(0), &m).unwrap_err();
+    let e = crate::reference(&c, OpId(0), &m).unwrap_err();
     assert_eq!(e.kind, ErrorKind::EqualWaypoints { index: 1 });
     let d = e.diagnostic(&c, OpId(0));
     assert_eq!(d.primary.map(|p| p.0), Some(spans[2]));
@@ -388,7 +389,8 @@ fn two_and_three_waypoints_work() {
 
 #[test]
 fn sampled_csv_through_reference() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/tmp");
+    std::fs::create_dir_all(&dir).expect("target/tmp");
     let file = dir.join("trajectory_samples.csv");
     // q = 0.5 sin(t) at t = 0, 0.1, …, 2 (in ms and mrad to exercise the scales).
     let mut text = String::from("t_ms, q_mrad\n");
@@ -406,7 +408,7 @@ fn sampled_csv_through_reference() {
         joint_scale: 1e-3,
     };
     let c = cell(r, path, 50);
-    let reference = trajectory::reference(&c, OpId(0), &m).unwrap();
+    let reference = crate::reference(&c, OpId(0), &m).unwrap();
     assert!((reference.t0 - 2.0).abs() < 1e-12);
     let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
     for t in [0.05, 0.77, 1.5] {
@@ -427,7 +429,7 @@ fn export_samples_at_the_rate_and_ends_at_rest() {
     for w in motion.t.windows(2) {
         assert!((w[1] - w[0] - 0.004).abs() < 1e-12);
     }
-    let table = export::evaluate(&m, motion, cellc::model::Regeneration::Bus);
+    let table = export::evaluate(&m, motion, crate::model::Regeneration::Bus);
     let csv = export::to_csv(&table);
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
@@ -442,7 +444,7 @@ fn export_samples_at_the_rate_and_ends_at_rest() {
     let again = export::evaluate(
         &m,
         export::sample(&r, 0.004),
-        cellc::model::Regeneration::Bus,
+        crate::model::Regeneration::Bus,
     );
     assert_eq!(csv, export::to_csv(&again));
 }
@@ -475,11 +477,11 @@ static GLOBAL: counting::Counting = counting::Counting;
 
 #[test]
 fn solve_and_fill_do_not_allocate() {
-    use cellc::trajectory::constraints::{self, Viscous};
-    use cellc::trajectory::toppra::{self, Problem, Workspace};
+    use crate::trajectory::constraints::{self, Viscous};
+    use crate::trajectory::toppra::{self, Problem, Workspace};
     let model = RobotModel::from_robot(&puma(3.0, 8.0, Some(0.5))).unwrap();
     let spline = trajectory::waypoint_spline(&puma_path(), 6).unwrap();
-    let mut data = dynamics::Data::new(&model);
+    let mut data = crate::Data::new(&model);
     let path = trajectory::path_samples(&spline, &model, &mut data, 100);
     let bounds = model.joint_bounds();
     let mut problem = Problem::new(path.grid.clone(), constraints::rows_per_point(6));
@@ -491,116 +493,6 @@ fn solve_and_fill_do_not_allocate() {
     let after = counting::ALLOCATIONS.with(|a| a.get());
     assert_eq!(after - before, 0, "allocations in fill_problem + solve");
     assert!(work.t[99] > 0.0);
-}
-
-// ---- the command line ----------------------------------------------------------------------
-
-fn cellc(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cellc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("NO_COLOR", "1")
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-#[test]
-fn cli_waypoints_end_to_end() {
-    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_carry.csv");
-    let _ = std::fs::remove_file(&out);
-    let (code, stdout, stderr) = cellc(&[
-        "trajectory",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "-o",
-        out.to_str().unwrap(),
-        "--rate",
-        "4ms",
-    ]);
-    assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("puma.carry: T0 = "), "{stdout}");
-    assert!(
-        stdout.contains("energy") && !stdout.contains('*'),
-        "{stdout}"
-    );
-    let t0: f64 = stdout
-        .split("T0 = ")
-        .nth(1)
-        .and_then(|r| r.split(' ').next())
-        .and_then(|v| v.parse().ok())
-        .unwrap();
-    let csv = std::fs::read_to_string(&out).unwrap();
-    let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows[0].split(',').count(), 26);
-    // Samples every 4 ms up to the first at or after T0 (printed with 4 decimals).
-    let expected = ((t0 - 5e-5) / 0.004).ceil() as usize + 1;
-    assert!(
-        (rows.len() - 1).abs_diff(expected) <= 1,
-        "{} rows for T0 = {t0}",
-        rows.len() - 1
-    );
-    // At rest at both ends: the qd columns are zero.
-    for row in [rows[1], rows[rows.len() - 1]] {
-        let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
-        assert!(v[7..13].iter().all(|&x| x == 0.0), "{row}");
-    }
-}
-
-#[test]
-fn cli_samples_end_to_end() {
-    let (code, stdout, stderr) = cellc(&[
-        "trajectory",
-        "examples/sampled-move.cell",
-        "--op",
-        "carry",
-        "--rate",
-        "0.01s",
-    ]);
-    assert_eq!(code, 0, "{stderr}");
-    // T0 = last time minus first of the CSV: 980 ms.
-    assert!(stdout.contains("T0 = 0.9800 s"), "{stdout}");
-}
-
-#[test]
-fn cli_errors() {
-    let (code, _, stderr) = cellc(&["trajectory", "examples/one-robot.cell", "--op", "nope"]);
-    assert_eq!(code, 1);
-    assert!(stderr.contains("no operation `nope`"), "{stderr}");
-    let (code, _, stderr) = cellc(&["trajectory", "examples/one-robot.cell", "--op", "grip"]);
-    assert_eq!(code, 1);
-    assert!(stderr.contains("not a motion"), "{stderr}");
-    let (code, _, _) = cellc(&[
-        "trajectory",
-        "examples/one-robot.cell",
-        "--op",
-        "carry",
-        "--rate",
-        "4 parsecs",
-    ]);
-    assert_eq!(code, 2);
-    // Too little torque to hold the arm: the error names operation and joint, at its span.
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-    let file = dir.join("weak.cell");
-    std::fs::write(
-        &file,
-        "robot puma: puma560 {\n    limits { torque 5 N*m }\n}\n\
-         task puma.t {\n    move lift through [[0, 0, -90, 0, 0, 0], [30, 20, -60, 0, 0, 0]] deg\n}\n",
-    )
-    .unwrap();
-    let (code, _, stderr) = cellc(&["trajectory", file.to_str().unwrap(), "--op", "lift"]);
-    assert_eq!(code, 1, "{stderr}");
-    assert!(
-        stderr.contains("puma.lift")
-            && stderr.contains("joint `q")
-            && stderr.contains("weak.cell:5"),
-        "{stderr}"
-    );
 }
 
 // ---- infeasible limits and random paths ----------------------------------------------------
@@ -624,7 +516,7 @@ fn infeasible_limits_name_joint_and_position() {
     let m = RobotModel::from_robot(&robot).unwrap();
     let half = std::f64::consts::FRAC_PI_2;
     let c = cell(robot, waypoints(vec![vec![-half], vec![half]]), 200);
-    let e = trajectory::reference(&c, OpId(0), &m).unwrap_err();
+    let e = crate::reference(&c, OpId(0), &m).unwrap_err();
     match &e.kind {
         ErrorKind::Infeasible { joint, s, .. } => {
             assert_eq!(joint.as_deref(), Some("q1"));
@@ -636,7 +528,7 @@ fn infeasible_limits_name_joint_and_position() {
     let robot = arm(6.0, 0.5);
     let m = RobotModel::from_robot(&robot).unwrap();
     let c = cell(robot, waypoints(vec![vec![-half], vec![half]]), 400);
-    let r = trajectory::reference(&c, OpId(0), &m).unwrap();
+    let r = crate::reference(&c, OpId(0), &m).unwrap();
     let w = worst_ratios(&r, &m, 1e-3);
     assert!(w.iter().all(|&x| x <= 1.001), "{w:?}");
 }
@@ -664,7 +556,7 @@ mod random_paths {
             let robot = puma(3.0, 8.0, Some(0.5));
             let m = RobotModel::from_robot(&robot).unwrap();
             let c = cell(robot, waypoints(pts), 300);
-            match trajectory::reference(&c, OpId(0), &m) {
+            match crate::reference(&c, OpId(0), &m) {
                 Ok(r) => {
                     let w = worst_ratios(&r, &m, 2e-3);
                     prop_assert!(w.iter().all(|&x| x <= 1.01), "{:?}", w);

@@ -20,17 +20,19 @@
 //! (0.05 %) therefore compare with the recomputation at 0.05 ms; the E_dyn checks (0.2 %) with the
 //! one at 0.25 ms, the rate `cellc trajectory --rate 0.25ms` reports.
 
-use cellc::model::{Cell, DpGrid, Regeneration};
-use cellc::scaling::dp::{self, DpModel};
-use cellc::scaling::projected::{
+use crate::DpModel;
+use crate::Strategy;
+use crate::model::{Cell, DpGrid, Regeneration};
+use crate::scaling::dp::{self};
+use crate::scaling::projected::{
     JointBounds, JointDrive, JointRow, PathSamples, SampleError, SampleLayout,
 };
-use cellc::scaling::trace::{self, Strategy};
-use cellc::scaling::{OperationScaling, interp_at};
+use crate::scaling::trace;
+use crate::{OperationScaling, interp_at};
 
 fn load(file: &str) -> Cell {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
-    cellc::lower::load_file(&path).expect("example loads").0
+    crate::load_file(&path).expect("example loads").0
 }
 
 fn scaling(
@@ -44,7 +46,7 @@ fn scaling(
     c.settings.topp_points = topp;
     c.settings.regeneration = regen;
     let id = c.find_op(op).expect("operation");
-    OperationScaling::with_method(&c, id, grid, cellc::model::EnergyMethod::Dp)
+    OperationScaling::with_method(&c, id, grid, crate::model::EnergyMethod::Dp)
         .expect("scaling model")
 }
 
@@ -440,7 +442,7 @@ fn traced_trajectories_keep_every_limit_inside_their_steps() {
         let s = scaling(file, op, 200, Regeneration::Bus, DpGrid::default());
         for f in [1.02, 1.1, 1.3] {
             let tr = trace::trace(&s, f * s.t0(), Strategy::Dynamic, 2.5e-4).expect("trace");
-            let peaks = cellc::trajectory::export::peaks(&tr.table);
+            let peaks = crate::peaks(&tr.table);
             for (joint, p) in s.robot.joints.iter().zip(&peaks) {
                 let l = &joint.limits;
                 for (what, peak, limit) in [

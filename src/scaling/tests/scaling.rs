@@ -7,12 +7,12 @@
 //! T = J q̈). The cubic follows the reference's path with ν ≤ 1 and within the acceleration
 //! limit whenever t_f ≥ √1.5 · T0, so there the DP's optimum must approach it.
 
-use cellc::model::{DpGrid, Regeneration};
-use cellc::report::energy::{ENERGY_SCHEMA, EnergyDoc};
-use cellc::scaling::dp::{self, DpData, DpModel};
-use cellc::scaling::projected::{
+use crate::model::{DpGrid, Regeneration};
+use crate::scaling::dp::{self};
+use crate::scaling::projected::{
     JointBounds, JointDrive, JointRow, PathSamples, SampleError, SampleLayout,
 };
+use crate::{DpData, DpModel};
 
 const J: f64 = 0.5;
 const D: f64 = 1.0;
@@ -288,21 +288,21 @@ fn bad_grids_are_errors() {
 
 // ---- A six-axis operation: Puma 560 of examples/one-robot.cell -------------------------------
 
-use cellc::model::Cell;
-use cellc::scaling::OperationScaling;
-use cellc::scaling::trace::{self, Strategy};
-use cellc::trajectory::export;
+use crate::OperationScaling;
+use crate::Strategy;
+use crate::model::Cell;
+use crate::scaling::trace;
 
 fn cell() -> Cell {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
-    cellc::lower::load_file(&path).expect("example loads").0
+    crate::load_file(&path).expect("example loads").0
 }
 
 fn carry(regen: Regeneration) -> OperationScaling {
     let mut c = cell();
     c.settings.regeneration = regen;
     let op = c.find_op("puma.carry").expect("puma.carry");
-    OperationScaling::with_method(&c, op, DpGrid::default(), cellc::model::EnergyMethod::Dp)
+    OperationScaling::with_method(&c, op, DpGrid::default(), crate::model::EnergyMethod::Dp)
         .expect("scaling model")
 }
 
@@ -332,9 +332,9 @@ fn robot_time_optimal_energy_matches_an_independent_integration() {
     let s = carry(Regeneration::Bus);
     let c = s.curves().expect("curves");
     // Independent: RNEA + motor model on q0 sampled every 0.5 ms, trapezoidal rule.
-    let table = export::evaluate(
+    let table = crate::evaluate(
         &s.robot,
-        export::sample(&s.reference, 5e-4),
+        crate::sample(&s.reference, 5e-4),
         Regeneration::Bus,
     );
     let e = table.energy.bus;
@@ -391,7 +391,7 @@ fn long_traces_pay_coulomb_friction_from_the_first_step() {
     let c = cell();
     let op = c.find_op("puma.reach").expect("puma.reach");
     let s =
-        OperationScaling::with_method(&c, op, DpGrid::default(), cellc::model::EnergyMethod::Dp)
+        OperationScaling::with_method(&c, op, DpGrid::default(), crate::model::EnergyMethod::Dp)
             .expect("scaling model");
     let t0 = s.t0();
     for f in [3.0, 4.0, 4.75] {
@@ -430,142 +430,9 @@ fn regeneration_models_are_ordered() {
     }
 }
 
-fn cellc(args: &[&str]) -> (bool, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cellc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run cellc");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-#[test]
-fn cli_energy_json_and_plot() {
-    let dir = std::env::temp_dir().join(format!("cellc-scaling-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("tmp");
-    let svg = dir.join("energy.svg");
-    let (ok, out, err) = cellc(&[
-        "energy",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--json",
-        "--method",
-        "dp",
-        "--n-t",
-        "101",
-        "--plot",
-        svg.to_str().expect("utf-8"),
-    ]);
-    assert!(ok, "{err}");
-    let doc: EnergyDoc = serde_json::from_str(&out).expect("energy JSON");
-    assert_eq!(doc.schema, ENERGY_SCHEMA);
-    assert_eq!(doc.operations.len(), 1);
-    let op = &doc.operations[0];
-    assert_eq!(op.op, "puma.carry");
-    // The finest refinement run's 101 points, then each coarser run's points above the next
-    // finer run's range (8 times shorter): 101 + 3 · (100 − 12).
-    let durations: Vec<f64> = op.durations.iter().map(|d| d.0).collect();
-    assert_eq!(
-        (doc.grid.refine, doc.grid.n_t, doc.grid.stretch.0),
-        (3, 101, 5.0)
-    );
-    assert_eq!(durations.len(), 101 + 3 * (100 - 12));
-    assert!(durations.windows(2).all(|w| w[0] < w[1]));
-    let t0 = op.t0.0;
-    assert!((durations[0] / t0 - 1.0).abs() < 1e-6);
-    assert!((durations[durations.len() - 1] / (5.0 * t0) - 1.0).abs() < 1e-6);
-    assert_eq!(op.dynamic.len(), durations.len());
-    assert_eq!(op.linear.len(), durations.len());
-    assert_eq!(op.none.len(), durations.len());
-    for (d, l) in op.dynamic.iter().zip(&op.linear) {
-        assert!(d.0.is_finite() && d.0 <= l.0 + 1e-6, "{} > {}", d.0, l.0);
-    }
-    assert!(op.hold_power_start.0 > 0.0 && op.hold_power_end.0 > 0.0);
-    // The document reads back to what was written.
-    let again_doc: EnergyDoc =
-        serde_json::from_str(&doc.to_json().expect("json")).expect("round trip");
-    assert_eq!(again_doc, doc);
-    let text = std::fs::read_to_string(&svg).expect("svg written");
-    assert!(text.contains("dynamic scaling") && text.ends_with("</svg>\n"));
-    // Same input, same bytes.
-    let (_, again, _) = cellc(&[
-        "energy",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--json",
-        "--method",
-        "dp",
-        "--n-t",
-        "101",
-    ]);
-    assert_eq!(out, again);
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn cli_trajectory_duration_and_study() {
-    let dir = std::env::temp_dir().join(format!("cellc-scaling-t-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("tmp");
-    let csv = dir.join("carry.csv");
-    let svg = dir.join("power.svg");
-    let (ok, out, err) = cellc(&[
-        "trajectory",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--duration",
-        "2s",
-        "-o",
-        csv.to_str().expect("utf-8"),
-        "--plot",
-        svg.to_str().expect("utf-8"),
-    ]);
-    assert!(ok, "{err}");
-    assert!(out.contains("dynamic scaling to 2.0000 s"), "{out}");
-    let text = std::fs::read_to_string(&csv).expect("csv");
-    let last = text.lines().last().expect("rows");
-    assert!(last.starts_with("2.000000,"), "{last}");
-    assert!(
-        std::fs::read_to_string(&svg)
-            .expect("svg")
-            .contains("<path")
-    );
-    // Shorter than T0 is an error, not a panic.
-    let (ok, _, err) = cellc(&[
-        "trajectory",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--duration",
-        "0.1s",
-    ]);
-    assert!(!ok && err.contains("outside"), "{err}");
-    let (ok, out, err) = cellc(&[
-        "study",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.pick",
-        "--n-tau",
-        "8",
-        "--n-nu",
-        "10",
-        "--n-t",
-        "40",
-    ]);
-    assert!(ok, "{err}");
-    assert_eq!(out.lines().filter(|l| l.contains('%')).count(), 12, "{out}");
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
 /// `c`'s dynamic energy function at `t` (linear in between).
-fn dynamic_at(c: &cellc::scaling::EnergyCurves, t: f64) -> f64 {
-    cellc::cli::energy::at(c, &c.dynamic, t)
+fn dynamic_at(c: &crate::EnergyCurves, t: f64) -> f64 {
+    crate::interp_at(&c.durations, &c.dynamic, t)
 }
 
 #[test]
@@ -584,7 +451,7 @@ fn default_grid_matches_a_high_resolution_run() {
         n_t: 2 * (DpGrid::default().n_t - 1) + 1,
         ..DpGrid::default()
     };
-    let fine = OperationScaling::with_method(&c, op, fine_grid, cellc::model::EnergyMethod::Dp)
+    let fine = OperationScaling::with_method(&c, op, fine_grid, crate::model::EnergyMethod::Dp)
         .expect("fine model");
     let (ec, ef) = (
         coarse.curves().expect("curves"),
@@ -613,7 +480,7 @@ fn default_grid_matches_a_high_resolution_run() {
             refine: 0,
             ..DpGrid::default()
         },
-        cellc::model::EnergyMethod::Dp,
+        crate::model::EnergyMethod::Dp,
     )
     .expect("single run")
     .curves()

@@ -6,10 +6,11 @@
 //! bang-bang (T0 = 2√(D/A)); the least energy in time t_f is the cubic's, E = 12 κ J² D²/t_f³,
 //! which follows the path with ν ≤ 1 and within the limit whenever t_f ≥ √1.5 · T0.
 
-use cellc::model::{OpId, Regeneration};
-use cellc::scaling::OperationScaling;
-use cellc::scaling::exact::{ExactModel, ExactOptions, ExactPath};
-use cellc::scaling::projected::{JointBounds, JointDrive, JointRow};
+use crate::OperationScaling;
+use crate::model::{OpId, Regeneration};
+use crate::scaling::exact::model::ExactPath;
+use crate::scaling::projected::{JointBounds, JointDrive, JointRow};
+use crate::{ExactModel, ExactOptions};
 
 const J: f64 = 0.5;
 const D: f64 = 1.0;
@@ -100,7 +101,7 @@ fn pure_inertia_matches_the_closed_form() {
 /// the closed form, with its slope, and the curve's chords within the sweep's tolerance.
 #[test]
 fn exact_method_points_lie_on_the_closed_form() {
-    use cellc::scaling::exact::barrier::{Barrier, CurveOptions};
+    use crate::scaling::exact::barrier::{Barrier, CurveOptions};
     let opts = ExactOptions::default();
     let m = inertia(Regeneration::Full, 0.0, &opts);
     let pts = Barrier::new(&m)
@@ -146,7 +147,7 @@ fn exact_method_points_lie_on_the_closed_form() {
 /// later point with it).
 #[test]
 fn sweeps_converge_on_the_test_paths() {
-    use cellc::scaling::exact::barrier::{Barrier, CurveOptions};
+    use crate::scaling::exact::barrier::{Barrier, CurveOptions};
     use rayon::prelude::*;
     let names = TEST_PATHS;
     let modes = [Regeneration::Full, Regeneration::Bus, Regeneration::None];
@@ -218,14 +219,14 @@ fn regeneration_modes_are_ordered_and_equal_without_regeneration() {
     assert!(e[2] > 1.05 * e[0], "none should pay for braking: {e:?}");
 }
 
-fn load(path: &str) -> cellc::model::Cell {
-    cellc::lower::load_file(std::path::Path::new(path))
+fn load(path: &str) -> crate::model::Cell {
+    crate::load_file(std::path::Path::new(path))
         .map_err(|_| "cell does not load")
         .expect("cell")
         .0
 }
 
-fn op(cell: &cellc::model::Cell, name: &str) -> OpId {
+fn op(cell: &crate::model::Cell, name: &str) -> OpId {
     OpId(
         cell.operations
             .iter()
@@ -242,7 +243,7 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
     let m = s.exact_model(&opts).expect("model");
     for f in [1.05, 1.5, 2.5] {
         let sol = m.solve(f * s.t0(), &opts).expect("solve");
-        let tr = cellc::scaling::trace::solution(&s, &sol, 0.25e-3);
+        let tr = crate::trace_solution(&s, &sol, 0.25e-3);
         assert!(
             tr.rel_diff.abs() < 1e-3,
             "t_f = {f} T0: exact {} J, recomputed {} J",
@@ -251,7 +252,7 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
         );
         assert!(sol.lower_bound <= sol.energy);
         // The trajectory keeps the limits (the solver's rows at every segment end).
-        let peaks = cellc::trajectory::export::peaks(&tr.table);
+        let peaks = crate::peaks(&tr.table);
         for (j, (p, b)) in peaks.iter().zip(s.robot.joint_bounds()).enumerate() {
             assert!(
                 p[0] <= b.velocity * (1.0 + 1e-6),
@@ -275,8 +276,8 @@ fn exact_trajectory_recomputes_to_its_energy_on_a_puma() {
 type Point = (f64, f64, f64, f64, bool, f64);
 
 /// The default DP energy function against the exact optimum on one operation.
-fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
-    let dp = cellc::model::EnergyMethod::Dp;
+fn dp_against_exact(cell: &crate::model::Cell, name: &str) -> Vec<Point> {
+    let dp = crate::model::EnergyMethod::Dp;
     let mut s =
         OperationScaling::with_method(cell, op(cell, name), cell.settings.dp, dp).expect("op");
     let c = s.curves().expect("curves");
@@ -288,8 +289,8 @@ fn dp_against_exact(cell: &cellc::model::Cell, name: &str) -> Vec<Point> {
         .iter()
         .map(|&f| {
             let tf = f * s.t0();
-            let dp = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
-            let ex = cellc::scaling::interp_at(&e.durations, &e.dynamic, tf);
+            let dp = crate::interp_at(&c.durations, &c.dynamic, tf);
+            let ex = crate::interp_at(&e.durations, &e.dynamic, tf);
             let x = m.solve(tf, &opts).expect("exact");
             let binds = x.motion_duration >= tf * (1.0 - 1e-4);
             (f, dp, x.energy, x.lower_bound, binds, ex)
@@ -369,7 +370,7 @@ fn default_dp_against_the_exact_optimum_none() {
 /// function's value at that duration (the criterion), and of exactly that duration.
 #[test]
 fn exact_method_trajectories_recompute_to_their_energy() {
-    use cellc::scaling::trace::{Strategy, trace};
+    use crate::{Strategy, trace};
     let mut cell = load("tests/cells/exact-paths.cell");
     for (regen, name) in [
         (Regeneration::Bus, "ur.swing"),
@@ -377,13 +378,13 @@ fn exact_method_trajectories_recompute_to_their_energy() {
         (Regeneration::Full, "strong.heave"),
     ] {
         cell.settings.regeneration = regen;
-        cell.settings.energy_method = cellc::model::EnergyMethod::Exact;
+        cell.settings.energy_method = crate::model::EnergyMethod::Exact;
         let s = OperationScaling::new(&cell, op(&cell, name), cell.settings.dp).expect("op");
         let c = s.curves().expect("curves");
         for f in [1.05, 1.3, 2.5] {
             let tf = f * s.t0();
             let tr = trace(&s, tf, Strategy::Dynamic, 0.25e-3).expect("trace");
-            let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+            let e = crate::interp_at(&c.durations, &c.dynamic, tf);
             assert!(
                 tr.rel_diff.abs() < 2e-3,
                 "{regen:?} {name} at {f} T0: predicted {} J, recomputed {} J",
@@ -406,19 +407,14 @@ fn the_test_paths_are_what_they_claim() {
     let cell = load("tests/cells/exact-paths.cell");
     let reference = |name: &str| {
         let id = op(&cell, name);
-        let robot =
-            cellc::dynamics::RobotModel::from_robot(cell.robot(cell.op(id).robot)).expect("robot");
-        let r = cellc::trajectory::reference(&cell, id, &robot).expect("reference");
-        let table = cellc::trajectory::export::evaluate(
-            &robot,
-            cellc::trajectory::export::sample(&r, 1e-3),
-            cell.settings.regeneration,
-        );
+        let robot = crate::RobotModel::from_robot(cell.robot(cell.op(id).robot)).expect("robot");
+        let r = crate::reference(&cell, id, &robot).expect("reference");
+        let table = crate::evaluate(&robot, crate::sample(&r, 1e-3), cell.settings.regeneration);
         (robot, table)
     };
     // strong.heave: the time-optimal reference runs at a torque limit.
     let (robot, table) = reference("strong.heave");
-    let peaks = cellc::trajectory::export::peaks(&table);
+    let peaks = crate::peaks(&table);
     let bound = peaks
         .iter()
         .zip(robot.joint_bounds())
@@ -429,12 +425,12 @@ fn the_test_paths_are_what_they_claim() {
     );
     // puma.lift: joints 1, 4 and 6 stand still.
     let (_, table) = reference("puma.lift");
-    let peaks = cellc::trajectory::export::peaks(&table);
+    let peaks = crate::peaks(&table);
     for j in [0, 3, 5] {
         assert!(peaks[j][0] < 1e-12, "joint {} moves: {:?}", j + 1, peaks[j]);
     }
     // puma.creep: at the longest duration, holding still is most of the energy.
-    let dp = cellc::model::EnergyMethod::Dp;
+    let dp = crate::model::EnergyMethod::Dp;
     let s = OperationScaling::with_method(&cell, op(&cell, "puma.creep"), cell.settings.dp, dp)
         .expect("op");
     let c = s.curves().expect("curves");
@@ -446,205 +442,25 @@ fn the_test_paths_are_what_they_claim() {
     assert!(hold > 0.5 * e, "holding {hold} J of {e} J");
 }
 
-fn cellc(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_cellc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("cellc runs")
-}
-
-#[test]
-fn cli_energy_exact_and_trajectory_exact() {
-    let out = cellc(&[
-        "energy",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--exact",
-        "--at",
-        "150%",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
-    // The --at row: t_f/T0, t_f, DP, exact, bound, DP-ex, gap, dE/dt, T*.
-    let row: Vec<&str> = text
-        .lines()
-        .find(|l| l.trim_start().starts_with("1.500 "))
-        .expect("a row at 150 %")
-        .split_whitespace()
-        .collect();
-    let num = |i: usize| row[i].trim_end_matches('%').parse::<f64>().expect("number");
-    let (dp, exact, bound) = (num(2), num(3), num(4));
-    assert!(bound <= exact && exact <= dp * 1.005, "{row:?}");
-    assert!(num(7) < 0.0, "dE/dt_f at 1.5 T0 is negative: {row:?}");
-    // The scheduler's breakpoints come first: more rows than the one asked for.
-    assert!(text.lines().count() > 4, "{text}");
-
-    let out = cellc(&[
-        "trajectory",
-        "examples/one-robot.cell",
-        "--op",
-        "puma.carry",
-        "--duration",
-        "1.4s",
-        "--scaling",
-        "exact",
-        "--rate",
-        "0.25ms",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
-    let pct: f64 = text
-        .split("recomputed from the samples (")
-        .nth(1)
-        .and_then(|r| r.split(' ').next())
-        .and_then(|v| v.parse().ok())
-        .expect("recomputed difference");
-    assert!(pct.abs() < 0.1, "{text}");
-
-    let out = cellc(&[
-        "energy",
-        "examples/one-robot.cell",
-        "--exact",
-        "--at",
-        "soon",
-    ]);
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let out = cellc(&["energy", "examples/one-robot.cell", "--at", "1s"]);
-    assert_eq!(out.status.code(), Some(2), "--at needs --exact");
-}
-
-/// `energy_method` in the cell and `--method` on the command line: the JSON says which method
-/// made the functions, the default (`exact`) at 1.1·T0 is Clarabel's optimum there, below the
-/// DP's, and a misspelled method is a positioned error with the choices.
-#[test]
-fn energy_method_from_the_cell_and_the_command_line() {
-    let text = std::fs::read_to_string("tests/cells/exact-paths.cell").expect("cell");
-    // The URDF is found relative to the file: keep the file next to the original.
-    let with = |word: &str| {
-        text.replace(
-            "    regeneration bus\n",
-            &format!("    regeneration bus\n    energy_method {word}\n"),
-        )
-    };
-    let good = std::path::Path::new("tests/cells/zz-method-dp.cell");
-    let bad = std::path::Path::new("tests/cells/zz-method-typo.cell");
-    std::fs::write(good, with("dp")).expect("write");
-    std::fs::write(bad, with("exakt")).expect("write");
-    let json = |args: &[&str]| {
-        let out = cellc(args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("json")
-    };
-    let from_cell = json(&[
-        "energy",
-        good.to_str().expect("path"),
-        "--op",
-        "ur.back",
-        "--json",
-    ]);
-    let from_flag = json(&[
-        "energy",
-        "tests/cells/exact-paths.cell",
-        "--op",
-        "ur.back",
-        "--method",
-        "dp",
-        "--json",
-    ]);
-    let default = json(&[
-        "energy",
-        "tests/cells/exact-paths.cell",
-        "--op",
-        "ur.back",
-        "--json",
-    ]);
-    let bad_out = cellc(&["check", bad.to_str().expect("path")]);
-    let _ = std::fs::remove_file(good);
-    let _ = std::fs::remove_file(bad);
-    assert_eq!(from_cell["method"], "dp");
-    assert_eq!(from_flag["method"], "dp");
-    assert_eq!(default["method"], "exact");
-    assert_eq!(from_cell["operations"], from_flag["operations"]);
-    let curve = |doc: &serde_json::Value| {
-        let o = &doc["operations"][0];
-        let v = |k: &str| -> Vec<f64> {
-            o[k].as_array()
-                .expect(k)
-                .iter()
-                .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
-                .collect()
-        };
-        (
-            o["t0_s"].as_f64().expect("t0"),
-            v("durations_s"),
-            v("dynamic_J"),
-        )
-    };
-    let (t0, ts, es) = curve(&default);
-    let tf = 1.1 * t0;
-    let e = cellc::scaling::interp_at(&ts, &es, tf);
-    let cell = load("tests/cells/exact-paths.cell");
-    let s = OperationScaling::new(&cell, op(&cell, "ur.back"), cell.settings.dp).expect("op");
-    let opts = ExactOptions::default();
-    let x = s
-        .exact_model(&opts)
-        .expect("model")
-        .solve(tf, &opts)
-        .expect("exact");
-    assert!(
-        e >= x.energy * (1.0 - 2e-4) && e <= x.energy * (1.0 + 1e-3),
-        "exact method {e} J against Clarabel's {} J",
-        x.energy
-    );
-    // The DP there is higher (bus, ur.back: +0.65 % at 1.1·T0).
-    let (_, ts, es) = curve(&from_flag);
-    assert!(cellc::scaling::interp_at(&ts, &es, tf) > e);
-    assert_eq!(bad_out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&bad_out.stderr);
-    assert!(
-        err.contains("zz-method-typo.cell:7:") && err.contains("exact"),
-        "{err}"
-    );
-}
-
 /// The default (exact) scaling of `id`, its energy function at `f`·T0, and the DP's there.
-fn exact_and_dp(cell: &cellc::model::Cell, id: OpId, f: f64) -> (OperationScaling, f64, f64) {
+fn exact_and_dp(cell: &crate::model::Cell, id: OpId, f: f64) -> (OperationScaling, f64, f64) {
     let s = OperationScaling::new(cell, id, cell.settings.dp).expect("op");
     let tf = f * s.t0();
     let c = s.curves().expect("curves");
-    let e = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
-    let dp = cellc::model::EnergyMethod::Dp;
+    let e = crate::interp_at(&c.durations, &c.dynamic, tf);
+    let dp = crate::model::EnergyMethod::Dp;
     let c = OperationScaling::with_method(cell, id, cell.settings.dp, dp)
         .expect("op")
         .curves()
         .expect("curves");
-    let d = cellc::scaling::interp_at(&c.durations, &c.dynamic, tf);
+    let d = crate::interp_at(&c.durations, &c.dynamic, tf);
     (s, e, d)
 }
 
 /// The trajectory exported at `tf` takes `tf`, recomputes (RNEA) within 0.2 % of its
 /// predicted energy, and that is the energy function's `e`; returns its profile.
-fn exported_at(s: &OperationScaling, tf: f64, e: f64) -> cellc::scaling::dp::NuProfile {
-    use cellc::scaling::trace::{Strategy, trace};
+fn exported_at(s: &OperationScaling, tf: f64, e: f64) -> crate::NuProfile {
+    use crate::{Strategy, trace};
     let tr = trace(s, tf, Strategy::Dynamic, 0.5e-3).expect("trace");
     assert!((tr.duration - tf).abs() < 1e-9 * tf);
     assert!(

@@ -1,0 +1,5 @@
+<dataset>
+  <instances>
+    <instance>
+  </instances>
+</dataset>
