@@ -7,7 +7,7 @@
 
 use std::path::Path;
 
-use cellc::CyclicOptions;
+use cellc::{CyclicOptions, parse_dataset};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 mod common;

@@ -20,7 +20,6 @@ use std::hint::black_box;
 use cellc::DpData;
 use cellc::OperationScaling;
 use cellc::model::{DpGrid, Regeneration};
-use cellc::scaling::dp::{self};
 use common::CpuTime;
 use criterion::measurement::{Measurement, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -56,7 +55,7 @@ fn forward<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
         let whole = &s.dp().expect("dp").whole;
         let mut data = DpData::new(whole);
         g.bench_function(name, |b| {
-            b.iter(|| black_box(dp::forward(whole, &mut data, false)))
+            b.iter(|| black_box(cellc::dp_forward(whole, &mut data, false)))
         });
     }
     g.finish();
@@ -72,7 +71,7 @@ fn all_runs<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 for (m, d) in runs.models().zip(data.iter_mut()) {
-                    black_box(dp::forward(m, d, false));
+                    black_box(cellc::dp_forward(m, d, false));
                 }
             })
         });

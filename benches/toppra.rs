@@ -18,7 +18,6 @@ use std::hint::black_box;
 
 use cellc::Solver;
 use cellc::model::{self, PerJoint, RobotSource};
-use cellc::trajectory::{self};
 use cellc::{Data, RobotModel};
 use common::CpuTime;
 use criterion::measurement::{Measurement, WallTime};
@@ -64,8 +63,8 @@ fn bench_cpu(c: &mut Criterion<CpuTime>) {
 fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     let robot = puma();
     let mut data = Data::new(&robot);
-    let spline = trajectory::waypoint_spline(&waypoints(), 6).expect("valid waypoints");
-    let path = trajectory::path_samples(&spline, &robot, &mut data, 100);
+    let spline = cellc::waypoint_spline(&waypoints(), 6).expect("valid waypoints");
+    let path = cellc::path_samples(&spline, &robot, &mut data, 100);
     let bounds = robot.joint_bounds();
     let mut solver = Solver::default();
     let t0 = cellc::parametrize(&path, &bounds, &mut solver)
@@ -81,7 +80,7 @@ fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
     });
     c.bench_function(&format!("{clock}/toppra/reference_100"), |b| {
         b.iter(|| {
-            let path = trajectory::path_samples(black_box(&spline), &robot, &mut data, 100);
+            let path = cellc::path_samples(black_box(&spline), &robot, &mut data, 100);
             cellc::parametrize(&path, &bounds, &mut solver)
                 .map(|p| p.duration())
                 .unwrap_or(f64::NAN)

@@ -88,7 +88,7 @@ pub use pipeline::{
 pub use pipeline::{
     Motion, MotionRequest, MotionScaling, check_samples, energy_function, motion, scheduled_motions,
 };
-pub use scaling::dp::{DpData, DpModel, NuProfile};
+pub use scaling::dp::{DpData, DpModel, NuProfile, forward as dp_forward};
 pub use scaling::exact::{ExactError, ExactModel, ExactOptions, ExactSolution};
 pub use scaling::trace::{Strategy, Traced, solution as trace_solution, trace};
 pub use scaling::{DpRuns, Method};
@@ -100,7 +100,14 @@ pub use trajectory::export::{
 };
 pub use trajectory::export::{evaluate, peaks, sample};
 pub use trajectory::sampled::{Rounding, rounding};
-pub use trajectory::{ErrorKind, Reference, Solver, TrajectoryError, parametrize, reference};
+pub use dynamics::JointBounds;
+pub use trajectory::constraints::PathSamples;
+pub use trajectory::spline::{CubicSpline, SplineError};
+pub use trajectory::toppra::{Profile as ToppProfile, ToppError};
+pub use trajectory::{
+    ErrorKind, Reference, Solver, TrajectoryError, parametrize, path_samples, reference,
+    waypoint_spline,
+};
 
 // Scheduling: compile, solve, check.
 pub use milp::{

@@ -110,7 +110,7 @@ pub enum PipelineError {
     Usage(String),
     /// An error already placed in the cell's sources.
     #[error("{}", .0.message)]
-    Located(Diagnostic),
+    Located(Box<Diagnostic>),
     /// A scheduling error of a cyclic cell (dataset instance).
     #[error("{0}")]
     Cyclic(CyclicError),
@@ -122,7 +122,7 @@ impl PipelineError {
         match self {
             PipelineError::Energy { op, error } => vec![error.diagnostic(cell, *op)],
             PipelineError::Schedule(e) => vec![e.to_diagnostic(cell)],
-            PipelineError::Located(d) => vec![d.clone()],
+            PipelineError::Located(d) => vec![(**d).clone()],
             e => vec![Diagnostic::error_without_span(e.to_string())],
         }
     }

@@ -18,7 +18,7 @@ pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, PipelineError> {
     let mut robots = Vec::with_capacity(cell.robots.len());
     for r in &cell.robots {
         let model = RobotModel::from_robot(r)
-            .map_err(|e| PipelineError::Located(Diagnostic::error(e.to_string(), r.span)))?;
+            .map_err(|e| PipelineError::Located(Box::new(Diagnostic::error(e.to_string(), r.span))))?;
         robots.push(model);
     }
     let mut d = Vec::with_capacity(cell.operations.len());
@@ -30,7 +30,7 @@ pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, PipelineError> {
             OperationKind::Move(_) => {
                 let id = OpId(i);
                 let t0 = crate::trajectory::reference(cell, id, &robots[op.robot.0])
-                    .map_err(|e| PipelineError::Located(e.diagnostic(cell, id)))?
+                    .map_err(|e| PipelineError::Located(Box::new(e.diagnostic(cell, id))))?
                     .t0;
                 t0.max(lo)
             }

@@ -812,8 +812,6 @@ impl CostTables {
     }
 }
 
-/// The grading of the refinement runs' ν grid, defined beside [`crate::model::DpGrid`].
-
 /// The ν grid: `N_ν` points from 0 to 1, increasing, `1 − (1 − j/(N_ν − 1))^grading`.
 pub fn nu_grid(n: usize, grading: f64) -> Vec<f64> {
     let last = (n - 1) as f64;
