@@ -32,6 +32,7 @@ fn models() -> Vec<(&'static str, RobotModel)> {
         path: urdf,
         base: "base_link".into(),
         tip: "ee_link".into(),
+        text: None,
     }))
     .expect("ur10 urdf");
     vec![("puma560", puma), ("ur10_urdf", ur10)]

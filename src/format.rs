@@ -20,6 +20,12 @@ use crate::syntax::parse::{CellParser, Rule};
 const INDENT: &str = "    ";
 
 /// Formats a file; returns the diagnostic of its first syntax error when it does not parse.
+///
+/// ```
+/// let text = "cell \"c\" {   cycle <= 10 s }\n";
+/// let once = cellc::format_cell(text, cellc::FileId(0)).expect("parses");
+/// assert_eq!(cellc::format_cell(&once, cellc::FileId(0)).expect("parses"), once);
+/// ```
 pub fn format(text: &str, file: FileId) -> Result<String, Box<Diagnostic>> {
     // Validate (and report) exactly as `check` does.
     crate::syntax::parse(text, file)?;

@@ -1,28 +1,16 @@
 //! cellc: a compiler for robot cells that makes them use less energy.
 //!
 //! A `.cell` file describes robots, their operations, shared zones, precedences and a cycle-time
-//! bound. The stages, each a module with one job (see `docs/architecture.md`):
+//! bound. The stages, each a private module with one job (`docs/architecture.md`): `syntax`
+//! parses the text (pest grammar `grammar/cell.pest`), `lower` resolves names and units into
+//! the SI [`model`], `dynamics` builds rigid-body robot models and `energy` holds the motor
+//! power model, `trajectory` computes each operation's time-optimal reference q0(τ), `scaling`
+//! its energy functions E*(t_f) (by default exact points of the convex formulation, or the
+//! paper's dynamic programme), `schedule` compiles the cell into the `milp` IR and solves it
+//! with HiGHS, and [`report`] renders tables, JSON and SVG plots. `pipeline` strings them
+//! together the way each `cellc` command does.
 //!
-//! 1. [`syntax`] parses the text (pest grammar `grammar/cell.pest`) into a span-carrying tree;
-//! 2. [`lower`] resolves names and units into the SI [`model`], with [`diagnostic`]s on error;
-//! 3. [`dynamics`] builds rigid-body robot models (DH, URDF, built-in: [`catalogue`]) and
-//!    inverse dynamics;
-//!    [`energy`] holds the motor power model;
-//! 4. [`trajectory`] computes each operation's time-optimal reference q0(tau);
-//! 5. [`scaling`] computes energy functions E*(t_f) and energy-optimal trajectories: by default
-//!    exact points of the convex formulation (a banded barrier method, `scaling::exact`), or
-//!    the paper's dynamic programme (`energy_method dp`);
-//! 6. [`milp`] is our MILP IR and LP writer; [`schedule`] compiles a cell into it, solves it
-//!    with HiGHS and checks the result;
-//! 7. [`report`] renders tables, JSON and SVG plots; `cli` is the command line.
-//!
-//! The library's API is these stages: [`syntax::parse`], [`lower::load_file`] (the resolved
-//! [`model::Cell`], or `lower::Error`s as data), the energy functions of [`scaling`],
-//! [`schedule::compile`] to the [`milp`] IR, [`schedule::solve`] with its
-//! [`schedule::ScheduleOptions`], [`schedule::check`], and the [`report`] writers (JSON
-//! documents as serde types). Helpers of one stage are `pub(crate)`. `cli` belongs to the
-//! binary: it is public only so that `src/main.rs` and the end-to-end tests reach it, and
-//! hidden from the documentation.
+#![doc = include_str!("../docs/api.md")]
 #![deny(missing_docs)]
 
 mod catalogue;
@@ -81,6 +69,7 @@ pub use energy::{
 };
 
 // Time-optimal trajectories (TOPP), energy functions and energy-optimal trajectories.
+pub use dynamics::JointBounds;
 pub use pipeline::{
     At, Axis, BENCH, Certified, CertifyRow, ExactPoint, FACTORS, MAX_AT_T0, Profile, StudyRow,
     certify, profiles, study,
@@ -95,13 +84,12 @@ pub use scaling::{DpRuns, Method};
 pub use scaling::{
     EnergyCurves, OperationScaling, ScalingError, cell_energy, cell_energy_with, interp_at,
 };
+pub use trajectory::constraints::PathSamples;
 pub use trajectory::export::{
     Sampled, Table, summary as trajectory_summary, to_csv as trajectory_csv,
 };
 pub use trajectory::export::{evaluate, peaks, sample};
 pub use trajectory::sampled::{Rounding, rounding};
-pub use dynamics::JointBounds;
-pub use trajectory::constraints::PathSamples;
 pub use trajectory::spline::{CubicSpline, SplineError};
 pub use trajectory::toppra::{Profile as ToppProfile, ToppError};
 pub use trajectory::{

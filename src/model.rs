@@ -150,6 +150,13 @@ pub enum CycleBound {
 
 impl CycleBound {
     /// Parses a cycle bound: `95s`, `95 s`, `1500ms`, `2min`, `110%min`, `110% min`, `110%`.
+    ///
+    /// ```
+    /// use cellc::CycleBound;
+    /// assert!(matches!(CycleBound::parse("1500ms"), Ok(CycleBound::Absolute { seconds, .. }) if seconds == 1.5));
+    /// assert!(matches!(CycleBound::parse("110% min"), Ok(CycleBound::RelativeToMinimum { ratio, .. }) if ratio == 1.1));
+    /// assert!(CycleBound::parse("soon").is_err());
+    /// ```
     pub fn parse(text: &str) -> Result<CycleBound, String> {
         let t: String = text.chars().filter(|c| !c.is_whitespace()).collect();
         let bad = || {
@@ -449,6 +456,9 @@ pub enum RobotSource {
         base: String,
         /// Tip link name.
         tip: String,
+        /// The file's text as read once when the cell was loaded (`None`: read it from `path`
+        /// when the model is built); every model of the robot is built from it.
+        text: Option<std::sync::Arc<str>>,
     },
     /// An inline Denavit–Hartenberg table.
     Dh {

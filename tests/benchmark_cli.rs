@@ -201,3 +201,30 @@ fn what_cannot_be_honoured_is_an_error_at_its_line() {
         assert!(stderr.contains(&place), "{name}: wants {place} in {stderr}");
     }
 }
+
+/// The document reads back with its own types, and its row is the library's
+/// (`cellc::solve_instance`) on the same instance, byte for byte.
+#[test]
+fn the_json_document_is_the_librarys_row() {
+    let f = fixture("modes-locations.xml");
+    let out = cellc(&["solve", f.to_str().expect("utf-8 path"), "--json"]);
+    assert!(out.status.success(), "{}", text(&out).1);
+    let doc: cellc::BenchmarkDoc = serde_json::from_slice(&out.stdout).expect("the schema");
+    assert_eq!(doc.schema, "cellc-benchmark/1");
+    let data = cellc::parse_dataset(
+        "modes-locations.xml",
+        std::fs::read_to_string(&f).expect("fixture"),
+    )
+    .expect("a dataset");
+    let opts = cellc::CyclicOptions {
+        solver: cellc::SolveOptions {
+            time_limit: Some(60.0),
+            threads: Some(1),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let (row, _) = cellc::solve_instance(&data, 0, &opts, false, None).expect("solves");
+    assert_eq!(doc.instances.len(), 1);
+    assert_eq!(cellc::to_json(&doc.instances[0]), cellc::to_json(&row));
+}

@@ -41,6 +41,7 @@ fn urdf(file: &str, base: &str, tip: &str) -> model::Robot {
         path,
         base: base.into(),
         tip: tip.into(),
+        text: None,
     })
 }
 
@@ -628,6 +629,7 @@ fn fixture(file: &str, base: &str, tip: &str) -> model::Robot {
         path,
         base: base.into(),
         tip: tip.into(),
+        text: None,
     })
 }
 

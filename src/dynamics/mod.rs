@@ -253,15 +253,36 @@ impl std::error::Error for DynamicsError {}
 impl RobotModel {
     /// Builds the model of a resolved robot: its source (built-in, URDF or DH) with the cell's
     /// drive, friction and limit overrides, payload and gravity applied.
+    ///
+    /// ```
+    /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+    /// let (cell, _) = cellc::load_file(&path).expect("lowers");
+    /// let m = cellc::RobotModel::from_robot(&cell.robots[0]).expect("a Puma 560");
+    /// let mut data = cellc::Data::new(&m);
+    /// // At rest the inverse dynamics is the gravity torque.
+    /// let q = [0.0, 1.0, -2.0, 0.0, 0.5, 0.0];
+    /// let (mut tau, mut g) = ([0.0; 6], [0.0; 6]);
+    /// cellc::rnea(&m, &mut data, &q, &[0.0; 6], &[0.0; 6], &mut tau);
+    /// cellc::gravity(&m, &mut data, &q, &mut g);
+    /// assert!(tau.iter().zip(&g).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
     pub fn from_robot(robot: &model::Robot) -> Result<RobotModel, DynamicsError> {
         let base = match &robot.source {
             model::RobotSource::Builtin { name } => builtin::load(name)?,
             model::RobotSource::Dh { convention, links } => chain::from_dh(*convention, links)?,
             model::RobotSource::Urdf {
                 written,
+                base,
+                tip,
+                text: Some(text),
+                ..
+            } => urdf::from_str(written, text, base, tip)?,
+            model::RobotSource::Urdf {
+                written,
                 path,
                 base,
                 tip,
+                text: None,
             } => urdf::load(written, path, base, tip)?,
         };
         let n = base.links.len();

@@ -95,6 +95,11 @@ impl BoxedDiagnostic for Box<Diagnostic> {
 }
 
 /// Parses a dataset. `name` is how diagnostics name the file (its path as given).
+///
+/// ```
+/// let e = cellc::parse_dataset("x.xml", "<dataset>".to_string()).unwrap_err();
+/// assert!(!e.diagnostics.is_empty());
+/// ```
 pub fn parse_dataset(name: &str, text: String) -> Result<Dataset, ImportError> {
     let mut sources = SourceMap::default();
     let file = sources.add(name, name, text);

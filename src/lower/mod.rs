@@ -82,6 +82,14 @@ pub type Loaded = Result<(Cell, Vec<Warning>), Failed>;
 ///
 /// Returns the cell and its warnings, or every source read so far with the errors. A cyclic
 /// cell is an error here ([`cyclic::Issue::NotHere`]); [`load_any`] reads both kinds.
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+/// let (cell, warnings) = cellc::load_file(&path).expect("the example lowers");
+/// assert_eq!(cell.name, "machine tending");
+/// assert_eq!(cell.robots.len(), 1);
+/// assert!(warnings.is_empty());
+/// ```
 pub fn load_file(path: &Path) -> Loaded {
     let (loader, stem) = read_file(path);
     ordinary(loader, stem)
@@ -89,6 +97,15 @@ pub fn load_file(path: &Path) -> Loaded {
 
 /// Parses and lowers one in-memory source named `name`; its includes and the files it names
 /// are read from disk relative to `name`'s directory. Used by tests and tools.
+///
+/// ```
+/// // An unknown robot type is an error with its position and a rendered diagnostic.
+/// let e = cellc::load_str("bad.cell", "cell \"c\" {}\nrobot r: puma561 {}\n").unwrap_err();
+/// let first = e.diagnostics().into_iter().next().expect("a diagnostic");
+/// let place = e.sources.location(first.primary.expect("a span").0).expect("in the file");
+/// assert_eq!((place.file.as_str(), place.line), ("bad.cell", 2));
+/// assert!(e.render().contains("bad.cell:2:"));
+/// ```
 pub fn load_str(name: &str, text: &str) -> Loaded {
     let (loader, stem) = read_str(name, text);
     ordinary(loader, stem)
@@ -104,6 +121,14 @@ pub enum AnyCell {
 }
 
 /// Reads, parses and lowers the cell file at `path`, ordinary or cyclic.
+///
+/// ```
+/// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+/// match cellc::load_any(&dir.join("cyclic/bench-hand-over.cell")).expect("lowers") {
+///     cellc::AnyCell::Cyclic(cell, _) => assert!(!cell.robots.is_empty()),
+///     cellc::AnyCell::Ordinary(..) => panic!("a cyclic cell"),
+/// }
+/// ```
 pub fn load_any(path: &Path) -> Result<AnyCell, Failed> {
     let (loader, stem) = read_file(path);
     either(loader, stem)

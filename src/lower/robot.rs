@@ -31,11 +31,16 @@ pub(super) fn lower_robot(lw: &mut Lower, r: &ast::Robot) -> model::Robot {
             let path = lw.check_readable(file, FileKind::Urdf);
             lw.sink.printable(base);
             lw.sink.printable(tip);
+            // Read once here; a failure is reported when the model is built (reading again).
+            let text = crate::input::read_to_string(&path)
+                .ok()
+                .map(std::sync::Arc::from);
             let source = RobotSource::Urdf {
                 written: file.value.clone(),
                 path,
                 base: base.value.clone(),
                 tip: tip.value.clone(),
+                text,
             };
             (source, None)
         }

@@ -41,10 +41,14 @@ mod orders;
 mod profiles;
 mod study;
 
-pub use certify::{At, Certified, CertifyRow, ExactPoint, MAX_AT_T0, certify};
-pub use orders::{Orders, orders, orders_text, shortest_durations};
-pub use profiles::{Profile, profiles};
-pub use study::{Axis, BENCH, FACTORS, StudyRow, study};
+pub use crate::report::certify::{At, Certified, CertifyRow, ExactPoint, MAX_AT_T0};
+pub use crate::report::orders::orders_text;
+pub use crate::report::profiles::Profile;
+pub use crate::report::study::{Axis, BENCH, FACTORS, StudyRow};
+pub use certify::certify;
+pub use orders::{Orders, orders, shortest_durations};
+pub use profiles::profiles;
+pub use study::study;
 
 impl DpGrid {
     /// Checks the grid as the DP needs it (sizes, stretch, refinement): the message says what
@@ -214,6 +218,19 @@ pub fn motion_curves(
 /// bound and, unless the scaling is `none`, the baseline without scaling at the same bound
 /// (side by side on the options' threads). An interrupt keeps the best schedule and skips the
 /// baseline.
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+/// let (cell, _) = cellc::load_file(&path).expect("lowers");
+/// let req = cellc::SolveRequest {
+///     options: cellc::ScheduleOptions::from_cell(&cell),
+///     ..Default::default()
+/// };
+/// let solved = cellc::solve_cell(&cell, &req, &|| {}).expect("a schedule");
+/// assert!(solved.schedule.check.ok());
+/// let r = solved.results(&cell);
+/// assert!(r.energy.total_j.0 <= r.baseline.expect("a baseline").total_j.0 + 1e-6);
+/// ```
 pub fn solve_cell(
     cell: &Cell,
     req: &SolveRequest,
@@ -298,6 +315,17 @@ pub fn scheduled_motions(
 
 /// An operation's energy functions with the method and the regeneration model chosen (the
 /// cell's where `None`), on the cell's grid.
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+/// let (cell, _) = cellc::load_file(&path).expect("lowers");
+/// let c = cellc::energy_function(&cell, cellc::OpId(0), None, None).expect("a motion");
+/// // At T0 every scaling is the time-optimal motion; beyond it dynamic ≤ linear ≤ none.
+/// assert!((c.dynamic[0] - c.none[0]).abs() <= 1e-3 * c.none[0]);
+/// let t = 2.0 * c.t0;
+/// let at = |v: &[f64]| cellc::interp_at(&c.durations, v, t);
+/// assert!(at(&c.dynamic) <= at(&c.linear) && at(&c.linear) <= at(&c.none));
+/// ```
 pub fn energy_function(
     cell: &Cell,
     op: OpId,
@@ -376,6 +404,17 @@ pub struct Motion {
 
 /// `op`'s trajectory sampled at the controller rate: time-optimal, or stretched to the
 /// requested duration (then held at the end pose if the motion ends first).
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+/// let (cell, _) = cellc::load_file(&path).expect("lowers");
+/// let fastest = cellc::motion(&cell, cellc::OpId(0), &cellc::MotionRequest::default()).expect("T0");
+/// let slow = cellc::MotionRequest { duration: Some(1.5 * fastest.t0), ..Default::default() };
+/// let m = cellc::motion(&cell, cellc::OpId(0), &slow).expect("traced");
+/// // The exported samples recompute to the energy the method predicts.
+/// assert!(m.rel_diff.abs() < 2e-3, "{}", m.rel_diff);
+/// assert!(m.energy < fastest.energy);
+/// ```
 pub fn motion(cell: &Cell, op: OpId, req: &MotionRequest) -> Result<Motion, PipelineError> {
     let name = cell.op(op).qualified_name();
     let period = req.period.unwrap_or(cell.settings.controller_period);
@@ -460,6 +499,19 @@ pub fn check_samples(name: &str, duration: f64, period: f64) -> Result<(), Pipel
 
 /// Solves instance `k` of `data` with `opts` (`tell` sees each trace point) and returns its
 /// row of the benchmark document; `timings` adds the machine-dependent times.
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/datasets/order.xml");
+/// let text = std::fs::read_to_string(&path).expect("the fixture");
+/// let data = cellc::parse_dataset("order.xml", text).expect("a dataset");
+/// let (row, _) = cellc::solve_instance(&data, 0, &cellc::CyclicOptions::default(), false, None)
+///     .expect("solves");
+/// assert_eq!(row.status, cellc::SolveStatus::Optimal);
+/// assert!(row.violations.is_empty());
+/// let json = cellc::to_json(&row);
+/// let back: cellc::BenchmarkRow = serde_json::from_str(&json).expect("reads back");
+/// assert_eq!(back, row);
+/// ```
 pub fn solve_instance(
     data: &Dataset,
     k: usize,
@@ -589,6 +641,16 @@ pub struct CompileRequest {
 }
 
 /// The scheduling MILP of `cell` (`cellc compile`).
+///
+/// ```
+/// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
+/// let (cell, _) = cellc::load_file(&path).expect("lowers");
+/// let req = cellc::CompileRequest { min_cycle: true, ..Default::default() };
+/// let c = cellc::compile_cell(&cell, &req, &|| {}).expect("compiles");
+/// let lp = c.problem.to_lp();
+/// assert!(lp.starts_with("\\") || lp.contains("Minimize"));
+/// assert_eq!(lp, cellc::compile_cell(&cell, &req, &|| {}).expect("again").problem.to_lp());
+/// ```
 pub fn compile_cell(
     cell: &Cell,
     req: &CompileRequest,

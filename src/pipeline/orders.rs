@@ -2,8 +2,6 @@
 //! near the minimum cycle) by enumeration, with every duration at its shortest (T0 for motions,
 //! from the time-optimal parametrization; no energy function is computed): `cellc orders`.
 
-use std::fmt::Write as _;
-
 use super::PipelineError;
 use crate::diagnostic::Diagnostic;
 use crate::dynamics::RobotModel;
@@ -17,8 +15,9 @@ pub use crate::schedule::enumerate::Orderings as Orders;
 pub fn shortest_durations(cell: &Cell) -> Result<Vec<f64>, PipelineError> {
     let mut robots = Vec::with_capacity(cell.robots.len());
     for r in &cell.robots {
-        let model = RobotModel::from_robot(r)
-            .map_err(|e| PipelineError::Located(Box::new(Diagnostic::error(e.to_string(), r.span))))?;
+        let model = RobotModel::from_robot(r).map_err(|e| {
+            PipelineError::Located(Box::new(Diagnostic::error(e.to_string(), r.span)))
+        })?;
         robots.push(model);
     }
     let mut d = Vec::with_capacity(cell.operations.len());
@@ -44,39 +43,4 @@ pub fn orders(cell: &Cell) -> Result<Orders, PipelineError> {
     let dmin = shortest_durations(cell)?;
     enumerate::enumerate(cell, &dmin)
         .map_err(|e| PipelineError::Usage(format!("{}: {e}", cell.name)))
-}
-
-/// The report of `cellc orders`: the disjunctions, how many the precedences decide, the valid
-/// combinations, the least makespan and how many fit each of `ratios` × that minimum.
-pub fn orders_text(cell: &Cell, o: &Orders, ratios: &[f64]) -> String {
-    let min = o.makespans[0];
-    let mut t = String::new();
-    let _ = writeln!(
-        t,
-        "cell \"{}\": {} operations at their shortest durations",
-        cell.name,
-        cell.operations.len()
-    );
-    let _ = writeln!(
-        t,
-        "disjunctions: {} zone pairs, {} task pairs; {} decided by the precedences, {} free",
-        o.zone_pairs, o.task_pairs, o.decided, o.free
-    );
-    let _ = writeln!(
-        t,
-        "combinations of the free ones: {}; valid (no cycle with the precedences): {}",
-        o.combinations(),
-        o.makespans.len()
-    );
-    let _ = writeln!(t, "minimum cycle time by enumeration: {min:.3} s");
-    for &r in ratios {
-        let _ = writeln!(
-            t,
-            "  feasible at {:>6.1}% ({:.3} s): {}",
-            100.0 * r,
-            r * min,
-            o.feasible_at(r * min)
-        );
-    }
-    t
 }

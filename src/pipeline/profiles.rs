@@ -4,17 +4,9 @@
 
 use super::{MotionScaling, PipelineError};
 use crate::model::{Cell, DpGrid, OpId};
+use crate::report::profiles::Profile;
 use crate::scaling::OperationScaling;
-use crate::scaling::trace::{self, Strategy, Traced};
-
-/// One traced profile.
-#[derive(Debug, Clone)]
-pub struct Profile {
-    /// t_f / T0.
-    pub factor: f64,
-    /// The trajectory at `factor · T0` and its energies.
-    pub traced: Traced,
-}
+use crate::scaling::trace::{self, Strategy};
 
 /// `op`'s profiles at `factors` × T0 on `grid` with `scaling` (dynamic or linear; the exact
 /// optimum is `motion` with [`MotionScaling::Exact`]). A factor below 1 or beyond the grid's

@@ -6,66 +6,8 @@
 
 use super::PipelineError;
 use crate::model::{Cell, DpGrid, EnergyMethod, OpId};
+use crate::report::study::{Axis, BENCH, FACTORS, StudyRow};
 use crate::scaling::{EnergyCurves, OperationScaling, interp_at};
-
-/// Which grid axis a study row varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Axis {
-    /// N_ν alone.
-    Nu,
-    /// N_τ, with N_t scaled by the same factor.
-    Tau,
-    /// N_t alone.
-    T,
-}
-
-impl Axis {
-    /// Label for tables.
-    pub fn name(self) -> &'static str {
-        match self {
-            Axis::Nu => "N_nu",
-            Axis::Tau => "N_tau (N_t along)",
-            Axis::T => "N_t",
-        }
-    }
-
-    /// `base` with this axis multiplied by `f`.
-    pub fn scale(self, base: DpGrid, f: f64) -> DpGrid {
-        let s = |n: usize, min: usize| ((n as f64 * f).round() as usize).max(min);
-        match self {
-            Axis::Nu => DpGrid {
-                n_nu: s(base.n_nu, 3),
-                ..base
-            },
-            Axis::Tau => DpGrid {
-                n_tau: s(base.n_tau, 2),
-                n_t: s(base.n_t, 3),
-                ..base
-            },
-            Axis::T => DpGrid {
-                n_t: s(base.n_t, 3),
-                ..base
-            },
-        }
-    }
-}
-
-/// One row of the study.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StudyRow {
-    /// Axis varied.
-    pub axis: Axis,
-    /// The grid of this run.
-    pub grid: DpGrid,
-    /// The benchmark grid.
-    pub bench: DpGrid,
-    /// Normalised RMS error.
-    pub nrmse: f64,
-    /// Largest relative error.
-    pub max_rel: f64,
-    /// Wall time of the run, s.
-    pub seconds: f64,
-}
 
 /// Normalised RMS and largest relative error of `c` against `bench` on 101 durations from T0
 /// to stretch·T0 (points where either is infeasible are skipped).
@@ -103,11 +45,6 @@ fn run_grid(cell: &Cell, op: OpId, grid: DpGrid) -> Result<(EnergyCurves, f64), 
     let c = s.curves().map_err(err)?;
     Ok((c, start.elapsed().as_secs_f64()))
 }
-
-/// The study's factors of the base grid, and the benchmark's.
-pub const FACTORS: [f64; 4] = [0.25, 0.5, 1.0, 2.0];
-/// Benchmark factor.
-pub const BENCH: f64 = 4.0;
 
 /// The study of `op` around the grid `base` (paper Fig. 6): for each axis, a benchmark run at
 /// [`BENCH`] times the base on that axis, then the runs at each of [`FACTORS`] against it.

@@ -2,7 +2,54 @@
 
 use std::fmt::Write as _;
 
-use crate::pipeline::Certified;
+/// The longest duration compared, a multiple of T0: the SOCP solves reliably far beyond it
+/// (1e6 s on `examples/one-robot.cell`), stops without a solution at 1e12 s, and its energy
+/// (rest at the end pose at the holding power) overflows to infinity at 1e308 s.
+pub const MAX_AT_T0: f64 = 1e4;
+
+/// A duration to compare at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum At {
+    /// This many seconds.
+    Seconds(f64),
+    /// This fraction of T0 (`1.5` for `150%`).
+    OfT0(f64),
+}
+
+/// The exact optimum at one duration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactPoint {
+    /// The optimum's energy, J.
+    pub energy: f64,
+    /// Its certified lower bound, J.
+    pub lower_bound: f64,
+    /// dE/dt_f, J/s.
+    pub slope: f64,
+    /// The motion's own duration (it rests at its end pose for the rest), s.
+    pub motion_duration: f64,
+}
+
+/// One duration of the comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CertifyRow {
+    /// Duration t_f, s.
+    pub t_f: f64,
+    /// The energy function's value E(t_f) by the cell's method, J.
+    pub value: f64,
+    /// The exact optimum, or why the conic solver gave none.
+    pub exact: Result<ExactPoint, String>,
+}
+
+/// The comparison for one operation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Certified {
+    /// T0, s.
+    pub t0: f64,
+    /// Segments of the exact formulation's grid.
+    pub segments: usize,
+    /// One row per duration, increasing.
+    pub rows: Vec<CertifyRow>,
+}
 
 /// The text table of one operation.
 pub fn certify_table(name: &str, c: &Certified) -> String {

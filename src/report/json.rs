@@ -442,6 +442,11 @@ pub enum SweepStatus {
 }
 
 /// The document as written: pretty JSON and a final newline.
+///
+/// ```
+/// let text = cellc::to_json(&[cellc::Num(0.1 + 0.2), cellc::Num(f64::NAN)]);
+/// assert_eq!(text, "[\n  0.3,\n  null\n]\n");
+/// ```
 pub fn to_text<T: Serialize>(doc: &T) -> String {
     serde_json::to_string_pretty(doc).unwrap_or_default() + "\n"
 }

@@ -104,6 +104,7 @@ pub mod energy;
 pub mod energy_table;
 pub mod gantt;
 pub mod json;
+pub mod orders;
 pub mod study;
 pub mod summary;
 pub mod sweep;

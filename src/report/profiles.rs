@@ -4,7 +4,16 @@
 use std::fmt::Write as _;
 
 use super::plot::{Dash, LineChart, Series};
-use crate::pipeline::Profile;
+use crate::scaling::trace::Traced;
+
+/// One traced profile.
+#[derive(Debug, Clone)]
+pub struct Profile {
+    /// t_f / T0.
+    pub factor: f64,
+    /// The trajectory at `factor · T0` and its energies.
+    pub traced: Traced,
+}
 
 /// The table: per factor, the duration, the predicted and recomputed energies, the peak.
 pub fn profiles_table(name: &str, t0: f64, profiles: &[Profile]) -> String {

@@ -14,7 +14,7 @@
 //! gives the power at its end pose, and its modes' powers there, as data instead; the same
 //! clause in a robot's body gives them at home.
 
-use crate::model::{Cell, EnergyFunction, IdlePower, OpId, OperationKind, Scaling};
+use crate::model::{Cell, EnergyFunction, IdlePower, OpId, OperationKind, RobotId, Scaling};
 
 use super::ScheduleError;
 
@@ -91,7 +91,7 @@ impl Inputs {
         let mut ops = (cell.operations.iter().enumerate())
             .map(|(i, op)| op_input(cell, curves, scaling, OpId(i), op))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut home_power = home_powers(cell, curves);
+        let mut home_power = home_powers(cell, curves)?;
         let mut home_mode_power = Vec::with_capacity(cell.robots.len());
         for (robot, hp) in cell.robots.iter().zip(&mut home_power) {
             let (given, modes) = pose_powers(robot, robot.idle.as_ref());
@@ -229,7 +229,7 @@ fn pose_powers(robot: &crate::model::Robot, idle: Option<&IdlePower>) -> (Option
 
 /// Each robot's holding power at home from its motions: the start of a task's first motion,
 /// else the end of a task's last one, else its model at its home pose, else 0 W.
-fn home_powers(cell: &Cell, curves: &[Option<MotionCurves>]) -> Vec<f64> {
+fn home_powers(cell: &Cell, curves: &[Option<MotionCurves>]) -> Result<Vec<f64>, ScheduleError> {
     let curve = |o: Option<&OpId>| {
         o.and_then(|o| curves.get(o.0))
             .and_then(|c| c.as_ref())
@@ -247,7 +247,10 @@ fn home_powers(cell: &Cell, curves: &[Option<MotionCurves>]) -> Vec<f64> {
                     found.get_or_insert(c.hold_power_end);
                 }
             }
-            found.unwrap_or_else(|| home_holding_power(&cell.robots[r]))
+            match found {
+                Some(p) => Ok(p),
+                None => home_holding_power(cell, RobotId(r)),
+            }
         })
         .collect()
 }
@@ -285,15 +288,27 @@ fn is_move(cell: &Cell, op: Option<&OpId>) -> bool {
 
 /// The holding power of a robot at its home pose, W, for a robot none of whose tasks starts or
 /// ends with a motion (docs/language.md: a standing robot draws its holding power); 0 W without
-/// a home pose or a dynamic model.
-fn home_holding_power(robot: &crate::model::Robot) -> f64 {
-    let (Some(home), Ok(m)) = (&robot.home, crate::dynamics::RobotModel::from_robot(robot)) else {
-        return 0.0;
+/// a home pose. A robot whose model cannot be built, or whose holding power at home is not
+/// finite, is an error: the idle energy would otherwise be silently wrong.
+fn home_holding_power(cell: &Cell, r: RobotId) -> Result<f64, ScheduleError> {
+    let robot = &cell.robots[r.0];
+    let Some(home) = &robot.home else {
+        return Ok(0.0);
     };
+    let fail = |message: String| ScheduleError::RobotModel { robot: r, message };
+    let m = crate::dynamics::RobotModel::from_robot(robot).map_err(|e| fail(e.to_string()))?;
     if home.len() != m.dof() {
-        return 0.0;
+        return Err(fail(format!(
+            "its home pose has {} joints, its model {}",
+            home.len(),
+            m.dof()
+        )));
     }
     let mut data = crate::dynamics::Data::new(&m);
     let p = crate::energy::holding_power(&m, &mut data, home);
-    if p.is_finite() { p } else { 0.0 }
+    if p.is_finite() {
+        Ok(p)
+    } else {
+        Err(fail("its holding power at home is not finite".into()))
+    }
 }

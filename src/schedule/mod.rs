@@ -73,6 +73,13 @@ pub enum Binding {
 pub enum ScheduleError {
     /// Internal: inputs not sized like the cell.
     SizeMismatch,
+    /// A robot's dynamic model, needed for its holding power at home, cannot be built.
+    RobotModel {
+        /// The robot.
+        robot: RobotId,
+        /// Why.
+        message: String,
+    },
     /// A motion operation without energy curves.
     MissingCurves {
         /// The operation.
@@ -171,6 +178,17 @@ impl ScheduleError {
             None => cell.settings.span,
         };
         match self {
+            ScheduleError::RobotModel { robot, message } => {
+                let r = cell.robots.get(robot.0);
+                Diagnostic::error(
+                    format!(
+                        "robot `{}`: its holding power at home cannot be computed: {message}",
+                        r.map_or("?", |r| r.name.as_str())
+                    ),
+                    r.map_or(Span::default(), |r| r.span),
+                )
+                .with_label("this robot")
+            }
             ScheduleError::SizeMismatch => Diagnostic::error_without_span(
                 "internal error: scheduling inputs do not match the cell",
             ),
