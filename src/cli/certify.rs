@@ -16,7 +16,7 @@ fn parse_at(text: &str) -> Result<At, CliError> {
             .map(|p| At::OfT0(p / 100.0))
             .map_err(|_| format!("`{text}` is not a percentage of T0"))
     } else {
-        super::trajectory::parse_period(t).map(At::Seconds)
+        super::args::parse_period(t).map(At::Seconds)
     };
     at.map_err(CliError::Usage)
 }

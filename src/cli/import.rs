@@ -181,16 +181,6 @@ fn options(args: &Args) -> Result<CyclicOptions, CliError> {
     })
 }
 
-/// `--instance`, `--all`, `--pwl` and `--segments` on a `.cell` file: a usage error.
-pub fn reject_dataset_flags(args: &Args) -> CmdResult {
-    if args.instance.is_some() || args.all || args.pwl.is_some() || args.segments.is_some() {
-        return Err(CliError::Usage(
-            "--instance, --all, --pwl and --segments apply to a dataset (.xml) only".to_string(),
-        ));
-    }
-    Ok(())
-}
-
 /// `cellc solve FILE.xml`.
 pub fn solve_dataset(args: &Args) -> CmdResult {
     if args.cycle.is_some() || args.scaling.is_some() || args.out.is_some() {

@@ -16,6 +16,7 @@ use cellc::Diagnostic;
 use cellc::SourceMap;
 use cellc::model::{Cell, OpId, OperationKind};
 
+pub mod args;
 pub mod certify;
 pub mod check;
 pub mod compile;
@@ -285,6 +286,7 @@ pub fn main() -> ExitCode {
         Command::Profiles(a) => profiles::run(a),
         Command::Orders(a) => orders::run(a),
         Command::Compile(a) => compile::run(a),
+        Command::Solve(a) if import::is_dataset(&a.file) => import::solve_dataset(a),
         Command::Solve(a) => solve::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Import(a) => import_cell::run(a),

@@ -344,10 +344,7 @@ fn write_out(dir: &mut OutDir, s: &Solved, json_text: &str) -> CmdResult {
 /// Runs the command: `--out` checked first; the files written (whole) before the table is
 /// printed, so that a closed stdout loses none of them.
 pub fn run(args: &Args) -> CmdResult {
-    if super::import::is_dataset(&args.file) {
-        return super::import::solve_dataset(args);
-    }
-    super::import::reject_dataset_flags(args)?;
+    reject_dataset_flags(args)?;
     let mut dir = args.out.as_deref().map(OutDir::prepare).transpose()?;
     let solving = super::signal::Solving::start();
     let s = solve_file(args)?;
@@ -389,6 +386,16 @@ pub fn run(args: &Args) -> CmdResult {
     if !sched.check.ok() {
         return Err(CliError::message(
             "the checker found violated constraints (see above)",
+        ));
+    }
+    Ok(())
+}
+
+/// `--instance`, `--all`, `--pwl` and `--segments` on a `.cell` file: a usage error.
+pub fn reject_dataset_flags(args: &Args) -> CmdResult {
+    if args.instance.is_some() || args.all || args.pwl.is_some() || args.segments.is_some() {
+        return Err(CliError::Usage(
+            "--instance, --all, --pwl and --segments apply to a dataset (.xml) only".to_string(),
         ));
     }
     Ok(())
