@@ -6,7 +6,7 @@ __version__: str
 
 class Cell:
     name: str
-    path: str
+    path: PathLike[str]
     robots: list[str]
     operations: list[str]
     motions: list[str]
@@ -20,7 +20,7 @@ class Cell:
         op: str,
         duration: Union[float, str, None] = ...,
         rate: Union[float, str, None] = ...,
-        scaling: str = ...,
+        scaling: Optional[str] = ...,
         method: Optional[str] = ...,
     ) -> dict[str, Any]: ...
     def solve(

@@ -13,7 +13,7 @@
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, mpsc};
+use std::sync::Arc;
 use std::thread;
 use std::time::{Duration, Instant};
 
@@ -299,26 +299,20 @@ fn run_interruptible<T: Send + 'static>(
     interrupt: &Interrupt,
     work: impl FnOnce() -> T + Send + 'static,
 ) -> PyResult<(T, bool)> {
-    let (tx, rx) = mpsc::channel();
+    let caller = thread::current();
     let handle = thread::Builder::new()
         .name("cellc-solve".into())
         .spawn(move || {
             let r = catch_unwind(AssertUnwindSafe(work));
-            let _ = tx.send(());
+            caller.unpark();
             r
         })
         .map_err(|e| PyRuntimeError::new_err(format!("cannot start a solver thread: {e}")))?;
     let mut interrupted = false;
     let mut other: Option<PyErr> = None;
-    loop {
-        let done = py.detach(|| match rx.recv_timeout(POLL) {
-            Ok(()) | Err(mpsc::RecvTimeoutError::Disconnected) => true,
-            Err(mpsc::RecvTimeoutError::Timeout) => false,
-        });
-        if done {
-            break;
-        }
-        if interrupted || other.is_some() {
+    while !handle.is_finished() {
+        py.detach(|| thread::park_timeout(POLL));
+        if handle.is_finished() || interrupted || other.is_some() {
             continue;
         }
         if let Err(e) = py.check_signals() {
@@ -466,13 +460,13 @@ impl PyCellCore {
     fn energy<'py>(
         &self,
         py: Python<'py>,
-        op: &str,
-        method: Option<&str>,
-        regeneration: Option<&str>,
+        op: String,
+        method: Option<String>,
+        regeneration: Option<String>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let id = self.find_motion(op)?;
-        let method = method_arg(method)?;
-        let regeneration = regeneration_arg(regeneration)?;
+        let id = self.find_motion(&op)?;
+        let method = method_arg(method.as_deref())?;
+        let regeneration = regeneration_arg(regeneration.as_deref())?;
         let cell = Arc::clone(&self.cell);
         let curves = guard(|| {
             py.detach(|| cellc::energy_function(&cell, id, method, regeneration))
@@ -501,17 +495,17 @@ impl PyCellCore {
     }
 
     /// One motion's sampled trajectory as a dict (see `cellc.Cell.trajectory`).
-    #[pyo3(signature = (op, duration=None, rate=None, scaling="dynamic", method=None))]
+    #[pyo3(signature = (op, duration=None, rate=None, scaling=None, method=None))]
     fn trajectory<'py>(
         &self,
         py: Python<'py>,
-        op: &str,
+        op: String,
         duration: Option<&Bound<'py, PyAny>>,
         rate: Option<&Bound<'py, PyAny>>,
-        scaling: &str,
-        method: Option<&str>,
+        scaling: Option<String>,
+        method: Option<String>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let id = self.find_motion(op)?;
+        let id = self.find_motion(&op)?;
         let duration = duration.map(|d| time_arg("duration", d)).transpose()?;
         let period = rate.map(|r| time_arg("rate", r)).transpose()?;
         if let Some(p) = period.filter(|&p| p < MIN_PERIOD) {
@@ -520,7 +514,7 @@ impl PyCellCore {
                  second), got {p} s"
             )));
         }
-        let scaling = match scaling {
+        let scaling = match scaling.as_deref().unwrap_or("dynamic") {
             "dynamic" => MotionScaling::Dynamic,
             "linear" => MotionScaling::Linear,
             "exact" => MotionScaling::Exact,
@@ -533,7 +527,7 @@ impl PyCellCore {
         let req = MotionRequest {
             duration,
             scaling,
-            method: method_arg(method)?,
+            method: method_arg(method.as_deref())?,
             period,
             grid: None,
         };
@@ -577,12 +571,12 @@ impl PyCellCore {
         cycle: Option<&Bound<'_, PyAny>>,
         time_limit: Option<f64>,
         node_limit: Option<i64>,
-        scaling: Option<&str>,
+        scaling: Option<String>,
         gap: Option<f64>,
         seed: Option<u32>,
     ) -> PyResult<(Option<String>, bool)> {
         let cycle = cycle.map(cycle_arg).transpose()?;
-        let scaling = scaling_arg(scaling)?;
+        let scaling = scaling_arg(scaling.as_deref())?;
         let time_limit = time_limit_arg(time_limit)?;
         let node_limit = node_limit_arg(node_limit)?;
         if let Some(g) = gap.filter(|g| !(g.is_finite() && *g >= 0.0)) {
