@@ -161,7 +161,9 @@ fn time_arg(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
         return parse_period(&s.to_cow()?).map_err(bad);
     }
     if is_bool(v) {
-        return Err(bad("expected seconds (a number) or a string like `4ms`".into()));
+        return Err(bad(
+            "expected seconds (a number) or a string like `4ms`".into()
+        ));
     }
     let x: f64 = v
         .extract()
@@ -169,7 +171,9 @@ fn time_arg(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
     if x.is_finite() && x > 0.0 {
         Ok(x)
     } else {
-        Err(bad(format!("must be a positive number of seconds, got {x}")))
+        Err(bad(format!(
+            "must be a positive number of seconds, got {x}"
+        )))
     }
 }
 
@@ -475,7 +479,8 @@ impl PyCellCore {
         let name = cell.op(id).qualified_name();
         let method = method.unwrap_or(cell.settings.energy_method);
         let regeneration = regeneration.unwrap_or(cell.settings.regeneration);
-        let doc = cellc::EnergyDoc::new(&[(name.clone(), curves.clone())], &cell.settings.dp, method);
+        let doc =
+            cellc::EnergyDoc::new(&[(name.clone(), curves.clone())], &cell.settings.dp, method);
         let json = doc
             .to_json()
             .map_err(|e| PyRuntimeError::new_err(format!("energy JSON: {e}")))?;
@@ -657,8 +662,8 @@ fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyCellCore> {
 /// A dataset (`.xml`), or a cyclic `.cell` file as a dataset of one instance (as
 /// `cellc solve` reads them).
 fn load_dataset(py: Python<'_>, path: &Path) -> PyResult<Dataset> {
-    let is_xml = (path.extension().and_then(|e| e.to_str()))
-        .is_some_and(|e| e.eq_ignore_ascii_case("xml"));
+    let is_xml =
+        (path.extension().and_then(|e| e.to_str())).is_some_and(|e| e.eq_ignore_ascii_case("xml"));
     if !is_xml {
         return match cellc::load_any(path) {
             Ok(AnyCell::Cyclic(cell, sources)) => Ok(Dataset {
@@ -678,9 +683,8 @@ fn load_dataset(py: Python<'_>, path: &Path) -> PyResult<Dataset> {
     let bytes = std::fs::read(path).map_err(|e| {
         pyo3::exceptions::PyOSError::new_err(format!("cannot read {}: {e}", path.display()))
     })?;
-    let text = String::from_utf8(bytes).map_err(|_| {
-        PyValueError::new_err(format!("{} is not valid UTF-8", path.display()))
-    })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| PyValueError::new_err(format!("{} is not valid UTF-8", path.display())))?;
     cellc::parse_dataset(&path.display().to_string(), text).map_err(|e| {
         let text = cellc::render_diagnostics(&e.sources, &e.diagnostics);
         cell_error(py, &e.sources, &e.diagnostics, text)
