@@ -13,8 +13,10 @@ import io
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -359,3 +361,51 @@ def test_dataset_error_carries_the_position(tmp_path: Path) -> None:
     e = info.value
     assert e.line is not None and e.line >= 1
     assert e.file is not None and e.file.endswith("broken.xml")
+
+
+# ------------------------------------------------------------------------------------------
+# Ctrl-C
+
+_INTERRUPTED_CHILD = r"""
+import json, sys
+import cellc
+cell = cellc.load(sys.argv[1])
+print("loaded", flush=True)
+try:
+    r = cell.solve()
+    print(json.dumps({"interrupted": False, "status": r.status}), flush=True)
+except KeyboardInterrupt as e:
+    assert isinstance(e, cellc.SolveInterrupted)
+    r = e.result
+    print(json.dumps({
+        "interrupted": True,
+        "status": None if r is None else r.status,
+        "ok": None if r is None else r.check.ok,
+    }), flush=True)
+"""
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="POSIX signals")
+def test_ctrl_c_stops_the_solve_and_keeps_the_best_schedule() -> None:
+    # The four-robot cell takes seconds to solve; SIGINT comes while its energy functions are
+    # computed, so the solver stops as soon as it starts, with whatever schedule it has.
+    child = subprocess.Popen(
+        [sys.executable, "-c", _INTERRUPTED_CHILD, str(ROOT / "examples" / "four-robot-cell.cell")],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert child.stdout is not None
+        assert child.stdout.readline().strip() == "loaded"
+        time.sleep(0.5)
+        child.send_signal(signal.SIGINT)
+        out, _ = child.communicate(timeout=300)
+    finally:
+        if child.poll() is None:
+            child.kill()
+    assert child.returncode == 0
+    got = json.loads(out)
+    assert got["interrupted"] is True
+    if got["status"] is not None:
+        assert got["status"] == "interrupted"
+        assert got["ok"] is True
