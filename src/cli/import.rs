@@ -155,6 +155,7 @@ fn options(args: &Args) -> Result<CyclicOptions, CliError> {
         gap: s.gap.unwrap_or(SolveOptions::default().gap),
         threads: super::solve::Threads::resolve(s.threads, Some(1)),
         seed: s.seed.unwrap_or(0),
+        max_nodes: s.node_limit,
         interrupt: Some(super::signal::interrupt()),
         ..SolveOptions::default()
     };
