@@ -33,7 +33,7 @@ pub struct Manifest {
     pub files: Vec<String>,
 }
 
-/// An output directory being written: files go to [`OutDir::path`] until
+/// An output directory being written: files go to its staging directory until
 /// [`OutDir::commit`].
 #[derive(Debug)]
 pub struct OutDir {
