@@ -48,7 +48,9 @@ pub use lower::{
     load_any_str, load_file, load_str,
 };
 pub use span::{FileId, Location, SourceMap, Span};
-pub use syntax::{decode, not_utf8, parse as parse_syntax, printable};
+/// Parses a cell's text into its syntax tree (the first syntax error as a diagnostic).
+pub use syntax::parse as parse_syntax;
+pub use syntax::{decode, not_utf8, printable};
 pub use units::Quantity;
 
 // The model.
@@ -107,10 +109,13 @@ pub use pipeline::{
     sweep,
 };
 pub use pipeline::{Orders, orders, orders_text, shortest_durations};
+pub use schedule::check::{check, energy as schedule_energy};
+pub use schedule::compile::compile;
 pub use schedule::cyclic::anytime::gap;
+pub use schedule::solve::solve;
 pub use schedule::{
     Binding, CheckReport, Compiled, EnergyBreakdown, Goal, Inputs, MinCycle, MotionCurves,
-    OpResult, Schedule, ScheduleError, ScheduleOptions, check, compile, min_cycle, solve, solve_at,
+    OpResult, Schedule, ScheduleError, ScheduleOptions, min_cycle, solve_at,
 };
 
 // Typed results.
@@ -122,9 +127,10 @@ pub use report::json::{Num, Results, Sweep, to_text as to_json};
 pub use import::write::{Origin, WriteError, as_written, differences, to_cell};
 pub use import::{Dataset, ImportError, parse_dataset};
 pub use pipeline::solve_instance;
+pub use schedule::cyclic::check::check as check_cyclic;
+pub use schedule::cyclic::compile::compile as compile_cyclic;
 pub use schedule::cyclic::{
     AnytimeLimits, CyclicCheck, CyclicCompiled, CyclicError, CyclicOptions, CyclicResult,
-    CyclicSchedule, Pwl, TracePoint, check as check_cyclic, compile as compile_cyclic,
-    solve as solve_cyclic,
+    CyclicSchedule, Pwl, TracePoint, solve as solve_cyclic,
 };
 pub use schedule::generate;

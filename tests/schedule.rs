@@ -271,7 +271,7 @@ fn brute_force(
         let lb = solved.objective_value();
         let durs: Vec<f64> = (0..n).map(|i| x[n + i]).collect();
         let starts: Vec<f64> = (0..n).map(|i| x[i]).collect();
-        let ub = cellc::check::energy(cell, inp, &starts, &durs, x[cyc]).total;
+        let ub = cellc::schedule_energy(cell, inp, &starts, &durs, x[cyc]).total;
         best_lb = best_lb.min(lb);
         best_ub = best_ub.min(ub);
     }

@@ -27,10 +27,10 @@ pub mod solve;
 #[cfg(test)]
 mod tests;
 
-pub use check::{CheckReport, EnergyBreakdown, check};
+pub use check::{CheckReport, EnergyBreakdown};
 pub use compile::{Compiled, Goal, compile};
 pub use input::{Inputs, MotionCurves, OpEnergy};
-pub use solve::{MinCycle, OpResult, Schedule, ScheduleOptions, min_cycle, solve, solve_at};
+pub use solve::{MinCycle, OpResult, Schedule, ScheduleOptions, min_cycle, solve_at};
 
 use crate::diagnostic::Diagnostic;
 use crate::milp::{Limit, SolveError};

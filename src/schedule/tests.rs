@@ -46,7 +46,7 @@ fn lns_never_worsens_its_start_and_stays_feasible() {
     let c = crate::compile(&cell, &inp, crate::Goal::Energy { bound }).expect("compile");
     assert!(!c.disjunctions.is_empty());
     let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
-    let warm = crate::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let warm = crate::schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
     let l = schedule::lns::improve(&cell, &c, &warm, &o, &Default::default(), None)
         .expect("options")
         .expect("lns");
@@ -101,11 +101,11 @@ fn energy_solve_of_a_large_cell_starts_from_the_lns_and_passes_the_checker() {
     let c = crate::compile(&cell, &inp, crate::Goal::Energy { bound }).expect("compile");
     let n = c.disjunctions.len();
     assert!(
-        n >= crate::solve::LNS_MIN_DISJUNCTIONS,
+        n >= crate::schedule::solve::LNS_MIN_DISJUNCTIONS,
         "{n} order binaries"
     );
     let dmin: Vec<f64> = inp.ops.iter().map(|x| x.min).collect();
-    let warm = crate::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
+    let warm = crate::schedule::solve::start_vector(&c, &mc.starts, &dmin, mc.seconds);
     let none = schedule::lns::LnsLimits {
         passes: 0,
         ..Default::default()

@@ -6,7 +6,7 @@
 //! stack.
 
 pub mod ast;
-pub mod parse;
+pub(crate) mod parse;
 
 use crate::diagnostic::Diagnostic;
 use crate::span::{FileId, Span};
