@@ -51,7 +51,7 @@ pub use span::{FileId, Location, SourceMap, Span};
 /// Parses a cell's text into its syntax tree (the first syntax error as a diagnostic).
 pub use syntax::parse as parse_syntax;
 pub use syntax::{decode, not_utf8, printable};
-pub use units::Quantity;
+pub use units::{Quantity, parse_period};
 
 // The model.
 pub use model::cyclic::CyclicCell;

@@ -72,6 +72,39 @@ impl Cell {
             .position(|o| o.qualified_name() == qualified)
             .map(OpId)
     }
+
+    /// Finds an operation by `robot.op` or by a bare name that only one operation has (how
+    /// `--op` and the Python package name one); the error says why none was chosen.
+    pub fn lookup_op(&self, name: &str) -> Result<OpId, String> {
+        if let Some(id) = self.find_op(name) {
+            return Ok(id);
+        }
+        let matches: Vec<usize> = (self.operations.iter().enumerate())
+            .filter(|(_, o)| o.name == name)
+            .map(|(i, _)| i)
+            .collect();
+        match matches.as_slice() {
+            [one] => Ok(OpId(*one)),
+            [] => {
+                let mut motions: Vec<String> = (self.operations.iter())
+                    .filter(|o| matches!(o.kind, OperationKind::Move(_)))
+                    .map(|o| o.qualified_name())
+                    .collect();
+                motions.sort();
+                Err(format!(
+                    "no operation `{name}` in {} (motions: {})",
+                    self.name,
+                    motions.join(", ")
+                ))
+            }
+            many => {
+                let names: Vec<String> = (many.iter())
+                    .map(|&i| self.operations[i].qualified_name())
+                    .collect();
+                Err(format!("`{name}` is ambiguous: {}", names.join(", ")))
+            }
+        }
+    }
 }
 
 /// Cell-wide settings; every field has a documented default (see `docs/language.md`).

@@ -346,6 +346,40 @@ impl Quantity {
     }
 }
 
+/// Parses a duration or period as the command line and the Python package take it: `4ms`,
+/// `0.004 s`, `250us` or a bare number of seconds; positive and finite.
+pub fn parse_period(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    // The unit is the trailing run of letters (`1e-3s`: the `e` belongs to the number).
+    let split = t
+        .char_indices()
+        .rev()
+        .take_while(|(_, c)| c.is_alphabetic())
+        .last()
+        .map_or(t.len(), |(i, _)| i);
+    let (num, unit) = t.split_at(split);
+    let value: f64 = num
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a period (try `4ms`)"))?;
+    let factor = match unit.trim() {
+        "" | "s" => 1.0,
+        "ms" => 1e-3,
+        "us" | "µs" => 1e-6,
+        other => {
+            return Err(format!(
+                "unknown time unit `{other}` in `{text}` (use s, ms or us)"
+            ));
+        }
+    };
+    let p = value * factor;
+    if p.is_finite() && p > 0.0 {
+        Ok(p)
+    } else {
+        Err(format!("the period must be positive, got `{text}`"))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

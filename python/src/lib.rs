@@ -120,45 +120,11 @@ fn is_bool(v: &Bound<'_, PyAny>) -> bool {
     v.is_instance_of::<PyBool>()
 }
 
-/// A period or duration: a number of seconds, or a string `4ms`, `0.004s`, `250us`, `2.5`
-/// (as `cellc trajectory --rate` and `--duration` read them).
-fn parse_period(text: &str) -> Result<f64, String> {
-    let t = text.trim();
-    // The unit is the trailing run of letters (`1e-3s`: the `e` belongs to the number).
-    let split = t
-        .char_indices()
-        .rev()
-        .take_while(|(_, c)| c.is_alphabetic())
-        .last()
-        .map_or(t.len(), |(i, _)| i);
-    let (num, unit) = t.split_at(split);
-    let value: f64 = num
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a time (try `4ms` or a number of seconds)"))?;
-    let factor = match unit.trim() {
-        "" | "s" => 1.0,
-        "ms" => 1e-3,
-        "us" | "µs" => 1e-6,
-        other => {
-            return Err(format!(
-                "unknown time unit `{other}` in `{text}` (use s, ms or us)"
-            ));
-        }
-    };
-    let p = value * factor;
-    if p.is_finite() && p > 0.0 {
-        Ok(p)
-    } else {
-        Err(format!("the time must be positive, got `{text}`"))
-    }
-}
-
 /// A time argument (`name` for the message): seconds as a number, or a string with a unit.
 fn time_arg(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
     let bad = |why: String| PyValueError::new_err(format!("{name}: {why}"));
     if let Ok(s) = v.cast::<PyString>() {
-        return parse_period(&s.to_cow()?).map_err(bad);
+        return cellc::parse_period(&s.to_cow()?).map_err(bad);
     }
     if is_bool(v) {
         return Err(bad(
@@ -354,35 +320,7 @@ impl PyCellCore {
     /// An operation by `robot.op`, or by a bare name when only one robot has it (as the
     /// command line's `--op`).
     fn find_op(&self, name: &str) -> PyResult<OpId> {
-        let cell = &self.cell;
-        if let Some(id) = cell.find_op(name) {
-            return Ok(id);
-        }
-        let matches: Vec<usize> = (cell.operations.iter().enumerate())
-            .filter(|(_, o)| o.name == name)
-            .map(|(i, _)| i)
-            .collect();
-        match matches.as_slice() {
-            [one] => Ok(OpId(*one)),
-            [] => {
-                let mut motions = self.motion_names();
-                motions.sort();
-                Err(PyKeyError::new_err(format!(
-                    "no operation `{name}` in {} (motions: {})",
-                    cell.name,
-                    motions.join(", ")
-                )))
-            }
-            many => {
-                let names: Vec<String> = (many.iter())
-                    .map(|&i| cell.operations[i].qualified_name())
-                    .collect();
-                Err(PyKeyError::new_err(format!(
-                    "`{name}` is ambiguous: {}",
-                    names.join(", ")
-                )))
-            }
-        }
+        self.cell.lookup_op(name).map_err(PyKeyError::new_err)
     }
 
     /// A motion operation by name; another kind is a `ValueError`.

@@ -220,45 +220,9 @@ fn rounding_warnings(cell: &Cell) -> Vec<Diagnostic> {
     out
 }
 
-/// Finds an operation by `robot.op` or by a unique bare name.
+/// Finds an operation by `robot.op` or by a unique bare name ([`Cell::lookup_op`]).
 pub fn find_op(cell: &Cell, name: &str) -> Result<OpId, CliError> {
-    if let Some(id) = cell.find_op(name) {
-        return Ok(id);
-    }
-    let matches: Vec<usize> = cell
-        .operations
-        .iter()
-        .enumerate()
-        .filter(|(_, o)| o.name == name)
-        .map(|(i, _)| i)
-        .collect();
-    match matches.as_slice() {
-        [one] => Ok(OpId(*one)),
-        [] => {
-            let mut motions: Vec<String> = cell
-                .operations
-                .iter()
-                .filter(|o| matches!(o.kind, OperationKind::Move(_)))
-                .map(|o| o.qualified_name())
-                .collect();
-            motions.sort();
-            Err(CliError::message(format!(
-                "no operation `{name}` in {} (motions: {})",
-                cell.name,
-                motions.join(", ")
-            )))
-        }
-        many => {
-            let names: Vec<String> = many
-                .iter()
-                .map(|&i| cell.operations[i].qualified_name())
-                .collect();
-            Err(CliError::message(format!(
-                "`{name}` is ambiguous: {}",
-                names.join(", ")
-            )))
-        }
-    }
+    cell.lookup_op(name).map_err(CliError::message)
 }
 
 /// The clap command, every subcommand's `--help` ending with the exit codes.

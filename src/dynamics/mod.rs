@@ -255,9 +255,10 @@ impl RobotModel {
     /// drive, friction and limit overrides, payload and gravity applied.
     ///
     /// ```
+    /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
     /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/one-robot.cell");
-    /// let (cell, _) = cellc::load_file(&path).expect("lowers");
-    /// let m = cellc::RobotModel::from_robot(&cell.robots[0]).expect("a Puma 560");
+    /// let (cell, _) = cellc::load_file(&path).map_err(|e| e.render())?;
+    /// let m = cellc::RobotModel::from_robot(&cell.robots[0])?;
     /// let mut data = cellc::Data::new(&m);
     /// // At rest the inverse dynamics is the gravity torque.
     /// let q = [0.0, 1.0, -2.0, 0.0, 0.5, 0.0];
@@ -265,6 +266,8 @@ impl RobotModel {
     /// cellc::rnea(&m, &mut data, &q, &[0.0; 6], &[0.0; 6], &mut tau);
     /// cellc::gravity(&m, &mut data, &q, &mut g);
     /// assert!(tau.iter().zip(&g).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// # Ok(())
+    /// # }
     /// ```
     pub fn from_robot(robot: &model::Robot) -> Result<RobotModel, DynamicsError> {
         let base = match &robot.source {

@@ -25,7 +25,6 @@ pub mod sampled;
 pub mod spline;
 pub mod toppra;
 
-#[cfg(test)]
 mod tests;
 
 use std::fmt;

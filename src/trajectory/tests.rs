@@ -1,5 +1,6 @@
 //! Reference trajectories against independent facts: closed-form rest-to-rest times, the
 //! velocity-only bound, every limit along the sampled output, grid convergence, and errors.
+#![cfg(test)]
 
 use crate::RobotModel;
 use crate::model::{
@@ -306,9 +307,11 @@ fn t0_converges_with_the_grid() {
         .collect();
     let d: Vec<f64> = t.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
     let rates: Vec<f64> = d.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
-    eprintln!("T0 by grid: {t:?}; differences {d:?}; rates {rates:?}");
     let mean_rate = rates.iter().sum::<f64>() / rates.len() as f64;
-    assert!(mean_rate >= 0.7, "rate {mean_rate}: {t:?}");
+    assert!(
+        mean_rate >= 0.7,
+        "rate {mean_rate}: T0 by grid {t:?}; differences {d:?}; rates {rates:?}"
+    );
     assert!(d[3] <= 5e-3 * t[4], "{t:?}");
 }
 
